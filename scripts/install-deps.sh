@@ -16,6 +16,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev nlohmann-json3-dev libfmt-dev
   gnuplot-nox                          # figures: plots of a run (scripts/plot_trajectory.sh)
+  slurm-wlm munge                      # one-node Slurm for ctest batch.slurm_job_array (docs/batch.md)
 )
 
 missing=()

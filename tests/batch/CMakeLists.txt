@@ -41,10 +41,12 @@ add_test(NAME batch.sweep_bad_shard
                  --shard 2/2)
 
 # A tiny sweep as a Slurm job array on a one-node cluster; skipped (77) when
-# slurm-wlm and munge are not installed.
+# slurm-wlm and munge are not installed or not root. About 15 s; the
+# script's own bounded waits (30 + 30 + 60 s) fail, and stop the daemons,
+# before ctest's timeout would kill it.
 add_test(NAME batch.slurm_job_array
          COMMAND sh ${HERE}/slurm_sweep_test.sh ${VINESIM} ${HERE}/tiny_sweep.yaml ${WORK}/slurm)
-set_tests_properties(batch.slurm_job_array PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+set_tests_properties(batch.slurm_job_array PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180)
 set_tests_properties(batch.sweep_jobs_shards_resume batch.regress_paper_gains PROPERTIES TIMEOUT 300)
 
 # Heat map of a sweep metric over two swept parameters (gnuplot), from a
