@@ -1,5 +1,6 @@
 #include "model/robot_description.h"
 
+#include <cmath>
 #include <numbers>
 
 namespace vine::model {
@@ -49,9 +50,7 @@ RobotDescription competitionRobot() {
   d.steering_pressure_max_pa = 14e3;  // Table 2 and text
   // Damping: notes 3.6 range 1e-3..1e-1 N m s/rad per joint; the body is overdamped in practice. Fit.
   d.joint_damping_nms_per_rad = 1e-2;
-  // Notes 3.6 guess: 0.1 pi P R^3 per rad at max pressure, taken for the nominal link.
-  d.torsion_stiffness_nm_per_rad = 0.1 * std::numbers::pi * d.pressure_max_pa * d.body_radius_m * d.body_radius_m *
-                                   d.body_radius_m;
+  d.torsion_stiffness_nm_per_rad = wallTorsionalRigidity(d) / d.link_length_m;
   return d;
 }
 
@@ -74,8 +73,7 @@ RobotDescription archaeologyRobot() {
   d.tip_cap.length_m = 0.12;           // estimate: bullet nose + sleeve holding camera and LED strip
   d.tip_cap.mass_kg = 0.10;            // estimate (notes 5 use a 100 g tip load); weigh it
   d.joint_damping_nms_per_rad = 5e-2;
-  d.torsion_stiffness_nm_per_rad = 0.1 * std::numbers::pi * d.pressure_max_pa * d.body_radius_m * d.body_radius_m *
-                                   d.body_radius_m;
+  d.torsion_stiffness_nm_per_rad = wallTorsionalRigidity(d) / d.link_length_m;
   return d;
 }
 
@@ -114,6 +112,18 @@ double evertedMassPerLength(const RobotDescription& d) {
   const double body = 2.0 * std::numbers::pi * d.body_radius_m * d.wall_areal_density_kgpm2;
   const double actuators = 3.0 * 2.0 * std::numbers::pi * d.actuator_radius_m * d.actuator_wall_areal_density_kgpm2;
   return kLayers * (body + actuators + d.tape_mass_per_length_kgpm) + d.accessory_mass_per_length_kgpm;
+}
+
+// Why the wall's own shear rigidity and not the notes 3.6 guess 0.1 pi P R^3 per joint: that guess is
+// 0.0017 N m^2 as a rigidity for the competition body, 200x below G 2 pi R^3 t = 0.35 N m^2 of its LDPE wall,
+// and with it a tip lifted by steering rolled over sideways at 1 kPa of actuator pressure (the bent plane has
+// almost nothing holding it upright). A closed thin tube resists twist through wall shear whether inflated or
+// not; the pressure only sets when it wrinkles. For the woven archaeology fabric the isotropic G overstates the
+// bias-shear stiffness: measure it (robot files may set torsion_stiffness_nm_per_rad).
+double wallTorsionalRigidity(const RobotDescription& d) {
+  constexpr double kPoisson = 0.4;  // polymer film / coated fabric, assumption (as in beam_analytics.cpp)
+  const double shear_modulus_pa = d.wall_material.youngs_modulus_pa / (2.0 * (1.0 + kPoisson));
+  return shear_modulus_pa * 2.0 * std::numbers::pi * std::pow(d.body_radius_m, 3) * d.wall_thickness_m;
 }
 
 double pouchWidth(const RobotDescription& d) { return std::numbers::pi * d.actuator_radius_m; }

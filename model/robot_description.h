@@ -49,7 +49,7 @@ struct RobotDescription {
   // Per-joint values at link_length_m; use jointBendingDamping()/jointTorsionStiffness() for another l so the
   // continuum behaviour (moment per curvature rate / per twist rate) stays independent of l.
   double joint_damping_nms_per_rad = 0.0;     // bending damping moment per joint angular rate
-  double torsion_stiffness_nm_per_rad = 0.0;  // torsional spring per joint (notes 3.6 guess: 0.1 pi P R^3)
+  double torsion_stiffness_nm_per_rad = 0.0;  // torsional spring per joint at link_length_m [N m/rad] (presets: GJ / l)
 };
 
 RobotDescription competitionRobot();
@@ -68,5 +68,7 @@ double pouchWidth(const RobotDescription& d);
 // Joint constants rescaled to a link length l [m] (value at link_length_m times link_length_m / l).
 double jointBendingDamping(const RobotDescription& d, double link_length_m);    // [N m s/rad]
 double jointTorsionStiffness(const RobotDescription& d, double link_length_m);  // [N m/rad]
+// Torsional rigidity GJ [N m^2] of the thin-walled wall: G 2 pi R^3 t with G = E / (2 (1 + nu)), nu = 0.4.
+double wallTorsionalRigidity(const RobotDescription& d);
 
 }  // namespace vine::model

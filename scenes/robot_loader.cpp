@@ -190,11 +190,11 @@ std::optional<RobotConfig> compileRobot(const Node& root, const std::string& sou
 
   // Values the presets derive from others follow those others unless given:
   // areal densities (material x thickness; actuators of the body sheet) and
-  // the torsion guess 0.1 pi P R^3 (model/robot_description.cpp).
+  // the torsion spring GJ / l of the wall (model/robot_description.cpp).
   if (!explicit_wall_areal) b.wall_areal_density_kgpm2 = b.wall_material.density_kgpm3 * b.wall_thickness_m;
   if (!explicit_act_areal) b.actuator_wall_areal_density_kgpm2 = b.wall_areal_density_kgpm2;
   if (!explicit_torsion) {
-    b.torsion_stiffness_nm_per_rad = 0.1 * std::numbers::pi * b.pressure_max_pa * std::pow(b.body_radius_m, 3);
+    b.torsion_stiffness_nm_per_rad = model::wallTorsionalRigidity(b) / b.link_length_m;
   }
 
   // Controller: the knob, slider and joystick scales of the presets are tied
