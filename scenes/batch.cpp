@@ -104,7 +104,10 @@ bool robotIsPreset(const std::string& name) {
   return std::find(names.begin(), names.end(), name) != names.end();
 }
 
+bool isExactMetric(const std::string& metric) { return metric == "state_hash"; }
+
 bool isKnownMetric(const std::string& metric) {
+  if (isExactMetric(metric)) return true;
   const auto& keys = topLevelMetrics();
   if (std::find(keys.begin(), keys.end(), metric) != keys.end()) return true;
   const std::string obstacle = obstacleOfMetric(metric);
@@ -143,14 +146,25 @@ LoadResult<CaseFile> loadCaseFile(const std::string& path) {
           if (mr.valid() && !mc.metric.empty() && !isKnownMetric(mc.metric)) {
             mr.error("name", mr.what() + ": unknown metric '" + mc.metric + "'");
           }
+          const bool exact = isExactMetric(mc.metric);
           if (const Node* g = mr.node("golden", Need::Required)) {
-            if (g->isScalar() && !g->quoted && (g->text == "true" || g->text == "false")) {
+            if (exact) {
+              // A hash is text even when its digits happen to read as a number.
+              if (!g->isScalar() || g->text.empty()) {
+                diags.error(g->mark, mr.what() + ": golden of '" + mc.metric + "' must be a non-empty string");
+              }
+              mc.golden_text = g->text;
+            } else if (g->isScalar() && !g->quoted && (g->text == "true" || g->text == "false")) {
               mc.golden = g->text == "true" ? 1.0 : 0.0;
             } else if (auto v = readNumber(*g, diags, mr.what() + " golden")) {
               mc.golden = *v;
             }
           }
-          mc.tolerance = mr.number("tolerance", Need::Required, Range::nonNegative()).value_or(0.0);
+          mc.tolerance = mr.number("tolerance", exact ? Need::Optional : Need::Required, Range::nonNegative())
+                             .value_or(0.0);
+          if (exact && mc.tolerance != 0.0) {
+            mr.error("tolerance", mr.what() + ": '" + mc.metric + "' is compared exactly; its tolerance must be 0");
+          }
           mr.finish();
           names.push_back(mc.metric);
           rc.metrics.push_back(mc);

@@ -27,6 +27,7 @@ struct MetricCheck {
   std::string metric;       // summary.json path: "grown_length_m", "tip_position_m.2", "obstacles.aperture.passed"
   double golden = 0.0;      // booleans as 0/1
   double tolerance = 0.0;   // absolute, >= 0: |value - golden| <= tolerance passes
+  std::string golden_text;  // exact metrics (isExactMetric) only: the golden string, compared byte for byte
 };
 
 struct RegressionCase {
@@ -51,8 +52,11 @@ struct SweepFile {
 };
 
 // Metric paths a case may check: numeric summary.json keys of SPEC, an
-// index into tip_position_m, or obstacles.<name>.{passed,time_s,knocked_over,displaced}.
+// index into tip_position_m, obstacles.<name>.{passed,time_s,knocked_over,displaced},
+// or the exact state_hash.
 bool isKnownMetric(const std::string& metric);
+// Metrics compared as text, exactly, with no tolerance: "state_hash".
+bool isExactMetric(const std::string& metric);
 
 // True for "competition" and "archaeology".
 bool robotIsPreset(const std::string& name);

@@ -30,6 +30,8 @@ struct Row {
   std::string metric;
   double golden = 0.0;
   double tolerance = 0.0;
+  std::string golden_shown;      // the golden as printed (exact metrics: the golden string)
+  bool exact = false;            // compared as text (scenes::isExactMetric)
   std::string got;               // as printed
   std::optional<double> value;   // none: null or missing
   bool pass = false;
@@ -84,7 +86,7 @@ std::string junitXml(const std::string& suite, const std::vector<Row>& rows, con
         x += "/>\n";
       } else {
         const std::string msg = fmt::format("{}: got {}, golden {}, tolerance {}{}", r->metric, r->got,
-                                            formatNumber(r->golden), formatNumber(r->tolerance), r->note);
+                                            r->golden_shown, formatNumber(r->tolerance), r->note);
         x += fmt::format(">\n      <failure message=\"{}\" type=\"metric\">{}</failure>\n    </testcase>\n",
                          xmlEscape(msg), xmlEscape(msg));
       }
@@ -100,7 +102,7 @@ void printTable(const std::vector<Row>& rows, bool misses_only) {
   for (const Row& r : rows) {
     wc = std::max(wc, r.case_name.size());
     wm = std::max(wm, r.metric.size());
-    wg = std::max(wg, formatNumber(r.golden).size());
+    wg = std::max(wg, r.golden_shown.size());
     wv = std::max(wv, r.got.size());
     wt = std::max(wt, formatNumber(r.tolerance).size());
   }
@@ -108,8 +110,8 @@ void printTable(const std::vector<Row>& rows, bool misses_only) {
              "tolerance", wt, "verdict");
   for (const Row& r : rows) {
     if (misses_only && r.pass) continue;
-    fmt::print("{:<{}}  {:<{}}  {:>{}}  {:>{}}  {:>{}}  {}\n", r.case_name, wc, r.metric, wm, formatNumber(r.golden),
-               wg, r.got, wv, formatNumber(r.tolerance), wt, r.pass ? "ok" : "MISS");
+    fmt::print("{:<{}}  {:<{}}  {:>{}}  {:>{}}  {:>{}}  {}\n", r.case_name, wc, r.metric, wm, r.golden_shown, wg,
+               r.got, wv, formatNumber(r.tolerance), wt, r.pass ? "ok" : "MISS");
   }
 }
 
@@ -144,6 +146,18 @@ std::string goldenText(double value, double tolerance, bool boolean) {
   }
   if (s == "-0") s = "0";
   return s;
+}
+
+// The character at 1-based line:col of text ('"' when out of range: the edit's check then reports it).
+char quoteAt(const std::string& text, int line, int col) {
+  std::size_t at = 0;
+  for (int l = 1; l < line && at != std::string::npos; ++l) {
+    at = text.find('\n', at);
+    if (at != std::string::npos) ++at;
+  }
+  if (at == std::string::npos) return '"';
+  at += static_cast<std::size_t>(col - 1);
+  return at < text.size() ? text[at] : '"';
 }
 
 // Applies the edits to the text; returns an error message or "".
@@ -225,9 +239,11 @@ int regressCases(const RegressOptions& options, const std::string& vinesim_versi
       row.metric = m.metric;
       row.golden = m.golden;
       row.tolerance = m.tolerance;
+      row.exact = scenes::isExactMetric(m.metric);
+      row.golden_shown = row.exact ? m.golden_text : formatNumber(m.golden);
       row.value = sim::metricValue(summary, m.metric);
       row.got = sim::metricText(summary, m.metric);
-      row.pass = row.value && std::abs(*row.value - m.golden) <= m.tolerance;
+      row.pass = row.exact ? row.got == m.golden_text : row.value && std::abs(*row.value - m.golden) <= m.tolerance;
       if (results[i].exit_code != kExitOk) {
         row.pass = false;
         row.note = " (the run failed: " + results[i].error + ")";
@@ -267,10 +283,17 @@ int regressCases(const RegressOptions& options, const std::string& vinesim_versi
       for (std::size_t j = 0; metrics != nullptr && j < metrics->items.size(); ++j, ++k) {
         const scenes::Node* g = metrics->items[j].find("golden");
         const Row& row = rows[k];
-        if (g == nullptr || !row.value) {
+        const bool have = row.exact ? row.got != "null" : row.value.has_value();
+        if (g == nullptr || !have) {
           fmt::print(stderr, "{}:{}:{}: warning: case '{}' metric '{}' is {}: golden value kept\n", options.cases,
                      g ? g->mark.line : 1, g ? g->mark.col : 1, row.case_name, row.metric, row.got);
           ++skipped;
+          continue;
+        }
+        if (row.exact) {
+          // A quoted golden keeps its quotes: the span starts at the quote the mark points to.
+          const std::string q = g->quoted ? std::string(1, quoteAt(text, g->mark.line, g->mark.col)) : "";
+          edits.push_back(Edit{g->mark.line, g->mark.col, q + g->text + q, q + row.got + q});
           continue;
         }
         const bool boolean = !g->quoted && (g->text == "true" || g->text == "false");
