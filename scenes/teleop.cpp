@@ -58,12 +58,19 @@ OperatorState sample(const TeleopScript& script, double t_s) {
   s.direction = *kf[lastSet(kf, t_s, [](const Keyframe& k) { return k.direction; })].direction;
   s.estop = *kf[lastSet(kf, t_s, [](const Keyframe& k) { return k.estop; })].estop;
 
-  const auto getQ = [](const Keyframe& k) { return k.joystick; };
-  const std::size_t a = lastSet(kf, t_s, getQ);
+  // The joystick channel is set by a bend (quaternion) or by an aim.
+  const auto getStick = [](const Keyframe& k) {
+    return (k.joystick || k.aim) ? std::optional<int>(0) : std::nullopt;
+  };
+  const std::size_t a = lastSet(kf, t_s, getStick);
+  if (kf[a].aim) {
+    s.aim = kf[a].aim;
+    return s;
+  }
   s.joystick = *kf[a].joystick;
   if (script.interpolation == Interpolation::Linear) {
-    const std::size_t b = nextSet(kf, a, getQ);
-    if (b != a) {
+    const std::size_t b = nextSet(kf, a, getStick);
+    if (b != a && kf[b].joystick) {
       const double u = (t_s - kf[a].t_s) / (kf[b].t_s - kf[a].t_s);
       s.joystick = fromEigen(toEigen(*kf[a].joystick).slerp(u, toEigen(*kf[b].joystick)).normalized());
     }
@@ -71,7 +78,24 @@ OperatorState sample(const TeleopScript& script, double t_s) {
   return s;
 }
 
-controller::ControllerInput toControllerInput(const OperatorState& s, int adc_max_count) {
+controller::Quaternion aimJoystick(const Aim& aim, const OperatorView& view) {
+  const Eigen::Vector3d h = view.tip_direction.normalized();
+  const Eigen::Vector3d d = aim.point_m - view.tip_position_m;
+  const Eigen::Vector3d d_perp = d - d.dot(h) * h;
+  // Heading error: angle between the tip's heading and the line to the point (pi when it lies behind).
+  const double error_rad = std::atan2(d_perp.norm(), d.dot(h));
+  const double bend_rad = std::min(aim.max_bend_rad, aim.gain * error_rad);
+  const Eigen::Vector3d left = view.base_orientation * Eigen::Vector3d::UnitY();
+  const Eigen::Vector3d up = view.base_orientation * Eigen::Vector3d::UnitZ();
+  // Plane 0 = left, 90 = down, 180 = right, 270 = up (Aim): direction = cos(phi) left - sin(phi) up.
+  const double phi_rad = std::atan2(-d_perp.dot(up), d_perp.dot(left));
+  return controller::bendQuaternion(bend_rad, phi_rad);
+}
+
+controller::ControllerInput toControllerInput(const OperatorState& state, int adc_max_count,
+                                              const OperatorView& view) {
+  OperatorState s = state;
+  if (s.aim) s.joystick = aimJoystick(*s.aim, view);
   controller::ControllerInput in{};
   in.r_p = toCount(s.pressure_knob, adc_max_count);
   in.r_m = toCount(s.speed_slider, adc_max_count);
@@ -103,9 +127,9 @@ controller::ControllerInput sample(const RecordedLog& log, double t_s) {
   return in;
 }
 
-controller::ControllerInput Teleop::sample(double t_s, int adc_max_count) const {
+controller::ControllerInput Teleop::sample(double t_s, int adc_max_count, const OperatorView& view) const {
   if (const auto* script = std::get_if<TeleopScript>(&input)) {
-    return toControllerInput(scenes::sample(*script, t_s), adc_max_count);
+    return toControllerInput(scenes::sample(*script, t_s), adc_max_count, view);
   }
   return scenes::sample(std::get<RecordedLog>(input), t_s);
 }

@@ -37,8 +37,23 @@ std::optional<Keyframe> compileKeyframe(const Node& n, std::size_t index, Diagno
   k.speed_slider = r.number("speed", Need::Optional, Range::fraction());
   k.direction = r.choice<Direction>("direction", {{"grow", Direction::Grow}, {"retract", Direction::Retract}});
   k.estop = r.boolean("estop");
-  if (r.has("bend") && r.has("quaternion")) {
-    r.error("quaternion", r.what() + ": give the joystick as 'bend' or as 'quaternion', not both");
+  if (static_cast<int>(r.has("bend")) + static_cast<int>(r.has("quaternion")) + static_cast<int>(r.has("aim")) > 1) {
+    r.error(r.has("aim") ? "aim" : "quaternion",
+            r.what() + ": give the joystick as one of 'bend', 'quaternion' or 'aim'");
+  }
+  if (const Node* aim = r.node("aim")) {
+    MapReader a(*aim, diags, r.what() + " aim");
+    const Dimension length = dim::length();
+    const std::optional<Eigen::Vector3d> p = a.vector3("point", &length, Need::Required);
+    const std::optional<double> gain = a.number("gain", Need::Optional, Range::positive());
+    const std::optional<double> max_bend =
+        a.quantity("max_bend", dim::angle(), Need::Required, Range::closed(0.0, std::numbers::pi));
+    a.finish();
+    if (max_bend && *max_bend <= 0.0) {
+      diags.error(aim->mark, r.what() + " aim: 'max_bend' must be > 0");
+    } else if (p && max_bend) {
+      k.aim = Aim{*p, gain.value_or(1.0), *max_bend};
+    }
   }
   if (const Node* bend = r.node("bend")) {
     MapReader b(*bend, diags, r.what() + " bend");
@@ -87,9 +102,9 @@ std::optional<TeleopScript> compileTeleopScript(const Node& root, Diagnostics& d
     const SourceMark& at = list->items[i].mark;
     if (i == 0) {
       if (k->t_s != 0.0) diags.error(at, "teleop script: the first keyframe must be at t_s: 0");
-      if (!k->pressure_knob || !k->speed_slider || !k->direction || !k->joystick || !k->estop) {
+      if (!k->pressure_knob || !k->speed_slider || !k->direction || !(k->joystick || k->aim) || !k->estop) {
         diags.error(at, "teleop script: the first keyframe must set pressure, speed, direction, "
-                        "bend (or quaternion) and estop");
+                        "bend (or quaternion or aim) and estop");
       }
     } else if (!s.keyframes.empty() && !(k->t_s > s.keyframes.back().t_s)) {
       diags.error(at, "keyframe " + std::to_string(i + 1) + ": t_s " + num(k->t_s) +

@@ -222,7 +222,10 @@ void Scenario::buildPassWindows() {
 RunStatus Scenario::step() {
   if (status_ != RunStatus::Running) return status_;
   const int adc = twin_->controllerConfig().adc_max_count;
-  readings_ = scene_.teleop->sample(twin_->time(), adc);
+  const sim::VineBody& body = twin_->body().body();
+  readings_ = scene_.teleop->sample(
+      twin_->time(), adc,
+      scenes::OperatorView{body.tipPosition(), body.tipDirection(), scene_.robot_base.orientation});
   twin_->step(readings_);
 
   const BaseStationState& s = twin_->station();

@@ -69,7 +69,7 @@ TEST(TeleopScript, LinearInterpolationByHand) {
   // After the last keyframe everything holds.
   EXPECT_DOUBLE_EQ(sample(s, 100.0).speed_slider, 1.0);
   // Raw readings: 0.5 * 1023 = 511.5 -> 512 (nearest); 0.25 * 1023 = 255.75 -> 256; d = -1 grow.
-  const controller::ControllerInput in = toControllerInput(at5, 1023);
+  const controller::ControllerInput in = toControllerInput(at5, 1023, OperatorView{});
   EXPECT_EQ(in.r_p, 512);
   EXPECT_EQ(in.r_m, 256);
   EXPECT_EQ(in.direction, -1);
@@ -127,8 +127,15 @@ TEST(TeleopScript, Errors) {
        "2:12: error: teleop script: 'keyframes' must be a non-empty list\n"},
       {"interpolation: hold\nkeyframes:\n  - {t_s: 1, pressure: 0.5}\n",
        "3:5: error: teleop script: the first keyframe must be at t_s: 0\n"
-       "3:5: error: teleop script: the first keyframe must set pressure, speed, direction, bend (or quaternion) and "
-       "estop\n"},
+       "3:5: error: teleop script: the first keyframe must set pressure, speed, direction, bend (or quaternion or "
+       "aim) and estop\n"},
+      {"interpolation: hold\nkeyframes:\n"
+       "  - {t_s: 0, pressure: 0, speed: 0, direction: grow, estop: false, bend: {angle_deg: 0, plane_deg: 0},\n"
+       "     aim: {point_m: [1, 0, 0], max_bend_deg: 5}}\n"
+       "  - {t_s: 1, aim: {point_m: [1, 0], max_bend_deg: 0}}\n",
+       "4:11: error: keyframe 1: give the joystick as one of 'bend', 'quaternion' or 'aim'\n"
+       "5:29: error: keyframe 2 aim: 'point_m' must be a list of 3 numbers\n"
+       "5:19: error: keyframe 2 aim: 'max_bend' must be > 0\n"},
       {"interpolation: hold\nkeyframes:\n"
        "  - {t_s: 0, pressure: 0, speed: 0, direction: grow, estop: false, quaternion: [1, 0, 0, 0]}\n"
        "  - {t_s: 0, quaternion: [0.5, 0, 0, 0], direction: sideways}\n",
@@ -147,6 +154,50 @@ TEST(TeleopScript, Errors) {
     }
     EXPECT_EQ(formatAll(loadTeleop(path).diagnostics), want);
   }
+}
+
+// The aiming operator, by hand: tip at the origin heading +x.
+TEST(TeleopAim, BendsTowardThePointInTheLearnedPlanes) {
+  const OperatorView view{};  // tip (0, 0, 0) heading +x, base = world
+  const double q = std::numbers::pi / 4.0;
+  // Point 45 deg to the left: heading error pi/4, gain 1 -> bend pi/4 in plane 0 (left).
+  expectQuatNear(aimJoystick(Aim{{1, 1, 0}, 1.0, 1.0}, view), controller::bendQuaternion(q, 0.0), 1e-12);
+  // Up: plane 270 deg; down: 90 deg; right: 180 deg.
+  expectQuatNear(aimJoystick(Aim{{1, 0, 1}, 1.0, 1.0}, view), controller::bendQuaternion(q, 1.5 * std::numbers::pi),
+                 1e-12);
+  expectQuatNear(aimJoystick(Aim{{1, 0, -1}, 1.0, 1.0}, view), controller::bendQuaternion(q, 0.5 * std::numbers::pi),
+                 1e-12);
+  expectQuatNear(aimJoystick(Aim{{1, -1, 0}, 1.0, 1.0}, view), controller::bendQuaternion(q, std::numbers::pi), 1e-12);
+  // Gain 0.5 halves the bend; a point behind the tip (error ~pi) is limited to max_bend.
+  expectQuatNear(aimJoystick(Aim{{1, 1, 0}, 0.5, 1.0}, view), controller::bendQuaternion(q / 2.0, 0.0), 1e-12);
+  expectQuatNear(aimJoystick(Aim{{-1, 1e-3, 0}, 1.0, 0.2}, view), controller::bendQuaternion(0.2, 0.0), 1e-12);
+  // On the line ahead: no bend.
+  expectQuatNear(aimJoystick(Aim{{2, 0, 0}, 1.0, 1.0}, view), controller::Quaternion{1, 0, 0, 0}, 1e-12);
+  // Base yawed 90 deg (grows along world +y): its left is world -x.
+  const OperatorView yawed{Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitY(),
+                           Eigen::Quaterniond(Eigen::AngleAxisd(std::numbers::pi / 2.0, Eigen::Vector3d::UnitZ()))};
+  expectQuatNear(aimJoystick(Aim{{-1, 1, 0}, 1.0, 1.0}, yawed), controller::bendQuaternion(q, 0.0), 1e-12);
+}
+
+TEST(TeleopAim, HoldsUntilABendAndResolvesWithTheView) {
+  TempDir dir;
+  const TeleopScript s = loadScript(dir,
+                                    "kind: teleop\ninterpolation: linear\nkeyframes:\n"
+                                    "  - {t_s: 0, pressure: 1, speed: 0.5, direction: grow, bend: {angle_deg: 0, plane_deg: 0}, estop: false}\n"
+                                    "  - {t_s: 10, aim: {point_cm: [100, 100, 0], max_bend_deg: 30, gain: 2}}\n"
+                                    "  - {t_s: 20, bend: {angle_deg: 10, plane_deg: 90}}\n");
+  EXPECT_FALSE(sample(s, 5.0).aim.has_value());  // no slerp into an aim: the straight stick holds
+  expectQuatNear(sample(s, 5.0).joystick, controller::Quaternion{1, 0, 0, 0}, 1e-12);
+  const OperatorState aiming = sample(s, 15.0);
+  ASSERT_TRUE(aiming.aim.has_value());
+  EXPECT_DOUBLE_EQ(aiming.aim->point_m.x(), 1.0);  // cm converted
+  // Heading error pi/4 x gain 2 = pi/2 > 30 deg: the operator's limit.
+  const controller::ControllerInput in = toControllerInput(aiming, 1023, OperatorView{});
+  expectQuatNear(controller::Quaternion{in.q_w, in.q_x, in.q_y, in.q_z},
+                 controller::bendQuaternion(std::numbers::pi / 6.0, 0.0), 1e-12);
+  EXPECT_FALSE(sample(s, 20.0).aim.has_value());
+  expectQuatNear(sample(s, 20.0).joystick, controller::bendQuaternion(10.0 * std::numbers::pi / 180.0, 0.5 * std::numbers::pi),
+                 1e-12);
 }
 
 const char* kLog =
@@ -227,7 +278,7 @@ TEST(Teleop, FormatDetectionAndUnifiedSampling) {
   const std::string path = dir.write("run.log", kLog);
   const LoadResult<Teleop> t = loadTeleop(path);
   ASSERT_TRUE(t.ok()) << formatAll(t.diagnostics);
-  EXPECT_EQ(t.value->sample(0.01, 1023).r_p, 910);
+  EXPECT_EQ(t.value->sample(0.01, 1023, OperatorView{}).r_p, 910);
   EXPECT_DOUBLE_EQ(t.value->endTime(), 0.02);
   EXPECT_EQ(validateFile(dir.write("x.csv", kLog)).kind, FileKind::TeleopLog);
 }
