@@ -57,6 +57,11 @@ obstacles:
     pose: {position_m: [0.15, 0, 0.20]}
     width_cm: 40               # 30-60 cm [E]
     height_cm: 40
+    # 10 cm wall boxes [E]: thick against the body's soft contact. At 21 kPa a 2.5 cm link's
+    # contact stiffness is p (pi R / 2) l / (R (1 - pi/4)) = 3.8 kN/m; pushing a link's centre
+    # past a wall's mid-plane (R + 5 cm = 8.75 cm deep) takes ~340 N, 3.6x the tip's largest
+    # thrust p pi R^2 = 93 N. Measured (teleop script of this scene): the tip capsule never
+    # sinks more than 3.3 mm into a wall.
     wall_thickness_m: 0.1
     closed_end: true
     segments:

@@ -62,7 +62,13 @@ obstacles:
     wall_height_m: 0.5                 # >= 0.4 m [E]
     thickness_cm: 2.0                  # [E]
     side_cm: 4.5                       # the vine robot's chosen side [P]
-    center_height_cm: 6.0              # hole centre 5-10 cm above the floor [E]
+    # Hole centre at the centre line of the body lying on the floor, its lower
+    # edge 2.5 mm above the floor [E]. The research estimate was 5-10 cm, with no
+    # source; we moved away from it because, measured on the twin, a tip lifted
+    # into a hole at 6 cm is a cantilevered column that buckles at 1-2 N of
+    # thrust, before the 5 cm body squeezes into the 4.5 cm hole. The paper says
+    # the body passes 4 cm; it says nothing about lifting to reach the hole.
+    center_height_cm: 2.5
     pass: {}
 
   - name: stairs                   # 4.5-6.0 m [E]

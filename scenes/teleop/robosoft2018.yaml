@@ -1,18 +1,9 @@
-# Operator script for the RoboSoft 2018 course (scenes/robosoft2018.yaml),
-# written the way the operator drives with line of sight: grow straight,
-# steer toward the next opening a little before reaching it, hold, grow on.
-# Best effort: tune the times against `vinesim render` once sim/ runs.
-#
-# Channels: pressure = main-pressure knob, speed = motor-speed slider
-# (fractions of travel; full slider ~10 cm/s, controller/config.cpp);
-# bend = joystick bend angle and bending-plane angle phi of
-# controller/joystick.h. Which world direction a plane angle bends toward
-# depends on how the actuators are mounted on the body (sim/). Measured with
-# the twin (a 30 deg bend held from t = 2 s, base lifted 1 m off the floor,
-# for each plane in turn): 0 deg = left (+y), 180 deg = right (-y),
-# 90 deg = down (-z), 270 deg = up (+z). (The first version of this script
-# assumed 90 = up; that bent the tip into the floor.)
-# Measured: at speed 0.7 the tip advances ~7.7 cm/s on the floor.
+# The RoboSoft 2018 course, driven the way the competition operator drove it:
+# with line of sight of the tip (paper), steering toward the next opening and
+# growing. Each `aim` is that operator: the joystick bends toward the point in
+# proportion to the tip's heading error (gain, rad of joystick bend per rad of
+# error), never beyond max_bend (docs/file-formats.md). Times are when the
+# operator turns to the next target; the tip runs at ~6.5 cm/s.
 kind: teleop
 name: robosoft2018_operator
 interpolation: linear
@@ -25,40 +16,35 @@ keyframes:
     direction: grow
     bend: {angle_deg: 0, plane_deg: 270}
     estop: false
-  # Sand pit (0.5-2.0 m): nothing to do; the body does not push on the floor.
-  - name: aim_aperture       # tip ~2.5 m: lift the tip toward the hole (centre 6 cm up)
-    t_s: 34
-    bend: {angle_deg: 0, plane_deg: 270}
-  - t_s: 37
-    bend: {angle_deg: 15, plane_deg: 270}
-  - name: into_aperture      # tip at the wall: straighten, full pressure to squeeze
-    t_s: 42
-    bend: {angle_deg: 15, plane_deg: 270}
+  - name: aim_aperture     # tip ~2.2 m: line up with the 4.5 cm hole
+    t_s: 28
+    aim: {point_m: [3.0, 0.0, 0.025], gain: 1.5, max_bend_deg: 10}
+  - name: through_aperture # tip at the panel: keep the line, full pressure to squeeze
+    t_s: 41
     pressure: 0.9
-  - t_s: 44
-    bend: {angle_deg: 0, plane_deg: 270}
+    aim: {point_m: [4.0, 0.0, 0.04], gain: 1.5, max_bend_deg: 10}
+  - t_s: 43
     pressure: 1.0
-  - name: climb              # tip ~4.2 m: curve up over the two 5 cm steps
-    t_s: 58
-    bend: {angle_deg: 0, plane_deg: 270}
-  - t_s: 61
-    bend: {angle_deg: 30, plane_deg: 270}
-  - t_s: 68
-    bend: {angle_deg: 30, plane_deg: 270}
-  - name: descend            # over the landing: bend down for the way back to the floor
+  - name: climb            # tip ~4 m: up over the two 5 cm steps to the landing
+    t_s: 54
+    aim: {point_m: [5.3, 0.0, 0.16], gain: 0.8, max_bend_deg: 12}
+  - name: landing          # along the landing, 10 cm up
+    t_s: 62
+    aim: {point_m: [6.0, 0.0, 0.13], gain: 0.8, max_bend_deg: 12}
+  - name: descend          # down the two steps to the floor
     t_s: 72
-    bend: {angle_deg: 15, plane_deg: 90}
-  - t_s: 80
-    bend: {angle_deg: 0, plane_deg: 90}
-  - name: aim_gap            # tip ~6.8 m: aim for the gap at y = +0.1 m between cylinders
-    t_s: 96
-    bend: {angle_deg: 0, plane_deg: 0}
-  - t_s: 99
-    bend: {angle_deg: 20, plane_deg: 0}
-  - t_s: 103
-    bend: {angle_deg: 0, plane_deg: 0}
-  - name: finish             # past 9.5 m: stop growing
-    t_s: 145
+    aim: {point_m: [6.9, 0.0, 0.03], gain: 0.8, max_bend_deg: 12}
+  - name: aim_gap          # tip ~6.4 m: the gap at y = +0.1 m between the cylinders
+    t_s: 88
+    aim: {point_m: [7.2, 0.1, 0.03], gain: 1.0, max_bend_deg: 10}
+  - name: through_gap
+    t_s: 100
+    aim: {point_m: [8.6, 0.1, 0.03], gain: 1.0, max_bend_deg: 10}
+  - name: finish_line      # toward the 9.5 m line
+    t_s: 118
+    aim: {point_m: [9.8, 0.0, 0.03], gain: 1.0, max_bend_deg: 10}
+  - t_s: 150
     speed: 0.7
-  - t_s: 147
+  - name: stop
+    t_s: 152
     speed: 0.0

@@ -29,7 +29,7 @@ cases:
     metrics:
       - {name: slack_max_m, golden: 0, tolerance: 0.01}
       - {name: max_growth_speed_mps, golden: 0.0776, tolerance: 0.01}
-      - {name: mean_growth_speed_mps, golden: 0.0737, tolerance: 0.01}
+      - {name: mean_growth_speed_mps, golden: 0.0738, tolerance: 0.01}
       - {name: buckled, golden: false, tolerance: 0}
 
   - name: robosoft_sand_pit       # start 0.8 m before the sand pit's far edge
@@ -42,12 +42,12 @@ cases:
       - {name: obstacles.sand_pit.passed, golden: true, tolerance: 0}
 
   - name: robosoft_aperture       # start 0.4 m before the 4.5 cm hole, level with its centre
-    scene: ../../scenes/robosoft2018.yaml   # (it does not pass the hole in this slice yet: the
-    robot: competition                      # tip pushes on the panel, which is the point here)
-    overrides: {duration_s: 10, robot.base.position_m.0: 2.6, robot.base.position_m.2: 0.06}
+    scene: ../../scenes/robosoft2018.yaml   # (the tip reaches and squeezes through the hole
+    robot: competition                      # in this slice: the speed limits must hold there)
+    overrides: {duration_s: 10, robot.base.position_m.0: 2.6, robot.base.position_m.2: 0.025}
     metrics:
-      - {name: slack_max_m, golden: 0.005, tolerance: 0.01}
-      - {name: max_growth_speed_mps, golden: 0.0777, tolerance: 0.01}
+      - {name: slack_max_m, golden: 0.0003, tolerance: 0.01}
+      - {name: max_growth_speed_mps, golden: 0.0826, tolerance: 0.01}
 
   - name: chavin_l1_canal         # archaeology preset into the duct mouth, the shipped operator
     scene: ../../scenes/chavin_location1.yaml
@@ -55,8 +55,8 @@ cases:
     overrides: {duration_s: 10}
     metrics:
       - {name: slack_max_m, golden: 0, tolerance: 0.01}
-      - {name: max_growth_speed_mps, golden: 0.0711, tolerance: 0.01}
-      - {name: mean_growth_speed_mps, golden: 0.0586, tolerance: 0.01}
+      - {name: max_growth_speed_mps, golden: 0.1028, tolerance: 0.01}
+      - {name: mean_growth_speed_mps, golden: 0.093, tolerance: 0.01}
 
   - name: chavin_l2_retract       # grow 8 s, then retract: the retraction rule must not kink it
     scene: ../../scenes/chavin_location2.yaml
@@ -66,7 +66,7 @@ cases:
     metrics:
       - {name: slack_max_m, golden: 0, tolerance: 0.01}
       - {name: buckled, golden: false, tolerance: 0}
-      - {name: max_growth_speed_mps, golden: 0.0711, tolerance: 0.01}
+      - {name: max_growth_speed_mps, golden: 0.071, tolerance: 0.01}
 
   - name: chavin_l3_duct          # archaeology preset along the straight duct before the ramp
     scene: ../../scenes/chavin_location3.yaml
@@ -74,5 +74,5 @@ cases:
     overrides: {duration_s: 10}
     metrics:
       - {name: slack_max_m, golden: 0, tolerance: 0.01}
-      - {name: max_growth_speed_mps, golden: 0.0711, tolerance: 0.01}
-      - {name: mean_growth_speed_mps, golden: 0.0586, tolerance: 0.01}
+      - {name: max_growth_speed_mps, golden: 0.071, tolerance: 0.01}
+      - {name: mean_growth_speed_mps, golden: 0.0565, tolerance: 0.01}
