@@ -211,12 +211,16 @@ bool BaseStationPlant::updateMode(StateVector& x, const PlantInputs& in, PlantMo
         const double hi = inversionBaseTension(params_, p, load, 0.0);
         const bool grow = !in.tip_blocked && tau0 + m.coulomb_nm < lo * r_s;
         const bool invert = tau0 - m.coulomb_nm > hi * r_s;
-        // The tail compresses the body with whatever tension the motor pulls,
-        // up to the inversion tension: a body that buckles below that load
-        // kinks before it can invert (Coad et al. 2020), even when the motor
-        // stalls short of inverting it.
+        // The tail compresses the body with the tension the motor pulls beyond
+        // the holding tension lo (at lo the tip is in equilibrium with the
+        // pressure, the state a held robot rests in), up to the inversion
+        // tension: a body that buckles below that load kinks before it can
+        // invert (Coad et al. 2020), even when the motor stalls short of
+        // inverting it. Counting the whole tension would flag every held,
+        // long body as buckled: its Euler load is ~1 N, far below lo.
         const double pulled = std::clamp((tau0 - m.coulomb_nm) / r_s, 0.0, hi);
-        const bool buckles = pulled > 0.0 && retractionBuckles(params_, p, load.length_m, in.curvature_per_m, pulled);
+        const double excess = pulled - std::max(0.0, lo);
+        const bool buckles = excess > 0.0 && retractionBuckles(params_, p, load.length_m, in.curvature_per_m, excess);
         if (grow) {
           mode.motion = -1;
           changed = true;
@@ -242,7 +246,8 @@ bool BaseStationPlant::updateMode(StateVector& x, const PlantInputs& in, PlantMo
         const bool breaks_away = tau0 - m.coulomb_nm > inversionBaseTension(params_, p, load, 0.0) * r_s;
         if (omega < 0.0 || (omega == 0.0 && !breaks_away)) {
           stop();
-        } else if (retractionBuckles(params_, p, load.length_m, in.curvature_per_m, tension)) {
+        } else if (retractionBuckles(params_, p, load.length_m, in.curvature_per_m,
+                                     tension - std::max(0.0, growthBaseTension(params_, p, load, 0.0)))) {
           stop();
           mode.buckled = true;
         }

@@ -152,5 +152,35 @@ TEST(BaseStationClosedLoop, StalledRetractionOfACurvedLongBodyBuckles) {
   EXPECT_GT(loop.station().state().length_m, 5.0 - 1e-3);  // it did not invert
 }
 
+// Holding is not retracting: the same curved 5 m body with the slider at 0 in
+// the grow direction rests at the holding tension, which the pressure end
+// load balances at the tip, so nothing compresses the body and it must not be
+// reported buckled (the paper's robot held still in the tunnels). Its Euler
+// load (~1 N) is far below that tension (14 N measured), so counting the whole
+// tension as compression would flag it.
+TEST(BaseStationClosedLoop, HeldCurvedLongBodyDoesNotBuckle) {
+  const auto cc = controller::archaeologyConfig();
+  sim::BaseStationInit init;
+  init.length_m = 5.0;
+  init.p_volumes_pa = {cc.p_max_body_pa, 0.0, 0.0, 0.0};
+  ClosedLoop loop(bs::archaeologyStation(), cc, init);
+  sim::BodyFeedback fb;
+  fb.curvature_per_m = 0.3;
+  fb.turning_angle_rad = 0.3 * 5.0;
+  bool buckled = false;
+  double tension_max = 0.0;
+  loop.run(3.0, [](const sim::BaseStationState&) { return Operator{1.0, 0.0, -1, false}; },
+           [&](const sim::BaseStationState& s) {
+             buckled = buckled || s.buckled;
+             tension_max = std::max(tension_max, s.tail_tension_n);
+           },
+           fb);
+  std::printf("held: tail tension max %.2f N, L %.4f m, buckled %d\n", tension_max, loop.station().state().length_m,
+              static_cast<int>(buckled));
+  EXPECT_GT(tension_max, 5.0);  // the motor really holds the tail (not a slack spool)
+  EXPECT_FALSE(buckled);
+  EXPECT_NEAR(loop.station().state().length_m, 5.0, 0.05);  // held: neither grows nor inverts much
+}
+
 }  // namespace
 }  // namespace vine::test
