@@ -66,7 +66,9 @@ TEST(RoboSoftScene, DimensionsFromTheNotes) {
   double volume = 0.0;
   for (const Body& b : ap.bodies) volume += std::get<BoxShape>(b.shape).size_m.prod();
   EXPECT_NEAR(volume, 0.8 * 0.5 * 0.02 - 0.045 * 0.045 * 0.02, 1e-12);  // sums of exact decimal products
-  EXPECT_NEAR(ap.aperture->center.position_m.z(), 0.06, 1e-15);
+  // Hole centre on the centre line of the 5 cm body lying on the floor (the
+  // scene's comment says why it left the notes' 5-10 cm estimate).
+  EXPECT_NEAR(ap.aperture->center.position_m.z(), 0.025, 1e-15);
   // Stairs: two 5 cm steps [V 2016]: the top slab's top face is 0.10 m up.
   const Obstacle& st = obstacle(s, "stairs");
   ASSERT_EQ(st.bodies.size(), 2u);
