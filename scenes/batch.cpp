@@ -1,7 +1,11 @@
 #include "scenes/batch.h"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdint>
 #include <filesystem>
+#include <charconv>
+#include <random>
 
 #include "scenes/scene_loader.h"
 #include "scenes/schema.h"
@@ -83,6 +87,89 @@ void checkRun(const RunSpec& spec, Diagnostics& diags, const SourceMark& at, con
     if (std::none_of(obs.begin(), obs.end(), [&](const Obstacle& o) { return o.name == obstacle; })) {
       diags.error(at, "metric '" + m + "': scene '" + spec.scene + "' has no obstacle '" + obstacle + "'");
     }
+  }
+}
+
+// Shortest text that reads back as exactly v (std::to_chars round-trips).
+std::string roundTrip(double v) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
+// A range end written as an integer (no '.', 'e' or 'n' as in nan/inf)
+// makes the axis integer-valued.
+bool looksInteger(const std::string& text) {
+  return !text.empty() && text.find_first_of(".eEnN") == std::string::npos;
+}
+
+// random: {count, seed, ranges: {PATH: [lo, hi]}}: `count` runs, each axis
+// drawn uniformly in [lo, hi] (integers in [lo, hi] inclusive when both ends
+// are written as integers), axes in file order within a run, runs in order.
+// The draw is std::mt19937_64 (its output sequence is fixed by the standard)
+// mapped to [0, 1) by its top 53 bits; std::uniform_real_distribution is not
+// used because its algorithm is left to the library, so another standard
+// library would draw other values from the same seed.
+void expandRandom(const Node& n, const RunSpec& base, SweepFile& out, Diagnostics& diags) {
+  MapReader rr(n, diags, "sweep random");
+  const std::optional<double> count = rr.number("count", Need::Required, Range::positive());
+  const std::optional<double> seed = rr.number("seed", Need::Required, Range::nonNegative());
+  const Node* ranges = rr.node("ranges", Need::Required);
+  rr.finish();
+  if (count && (*count != std::floor(*count) || *count > 1e6)) {
+    diags.error(n.mark, "sweep random: 'count' must be a whole number of runs (1 to 1000000)");
+  }
+  if (seed && (*seed != std::floor(*seed) || *seed > 9007199254740992.0)) {
+    diags.error(n.mark, "sweep random: 'seed' must be a whole number (0 to 2^53)");
+  }
+  struct Axis {
+    std::string path;
+    double lo = 0.0, hi = 0.0;
+    bool integer = false;
+    SourceMark mark;
+  };
+  std::vector<Axis> axes;
+  if (ranges != nullptr && (!ranges->isMap() || ranges->entries.empty())) {
+    diags.error(ranges->mark, "sweep random: 'ranges' must map PATH to [lo, hi]");
+  } else if (ranges != nullptr) {
+    for (const MapEntry& e : ranges->entries) {
+      if (!e.value.isSequence() || e.value.items.size() != 2) {
+        diags.error(e.value.mark, "sweep random: '" + e.key + "' must be a range [lo, hi]");
+        continue;
+      }
+      const std::optional<double> lo = readNumber(e.value.items[0], diags, "sweep random '" + e.key + "' lo");
+      const std::optional<double> hi = readNumber(e.value.items[1], diags, "sweep random '" + e.key + "' hi");
+      if (!lo || !hi) continue;
+      if (!(*lo < *hi)) {
+        diags.error(e.value.mark, "sweep random: '" + e.key + "' needs lo < hi");
+        continue;
+      }
+      axes.push_back(Axis{e.key, *lo, *hi,
+                          looksInteger(e.value.items[0].text) && looksInteger(e.value.items[1].text), e.value.mark});
+    }
+  }
+  if (!diags.empty() || !count || !seed) return;
+  // Both ends of every axis must be values the scene accepts.
+  for (const Axis& a : axes) {
+    for (const double v : {a.lo, a.hi}) {
+      RunSpec probe = base;
+      probe.overrides.push_back(Override{a.path, roundTrip(v), a.mark, a.mark});
+      checkRun(probe, diags, a.mark, out.metrics);
+    }
+  }
+  if (!diags.empty()) return;
+  std::mt19937_64 gen(static_cast<std::uint64_t>(*seed));
+  const auto unit = [&gen]() { return static_cast<double>(gen() >> 11) * 0x1.0p-53; };  // [0, 1)
+  for (std::size_t i = 0; i < static_cast<std::size_t>(*count); ++i) {
+    SweepRun run{out.name + "/" + std::to_string(i), base};
+    for (const Axis& a : axes) {
+      const double u = unit();
+      const std::string text = a.integer
+                                   ? std::to_string(static_cast<long long>(a.lo + std::floor(u * (a.hi - a.lo + 1.0))))
+                                   : roundTrip(a.lo + u * (a.hi - a.lo));
+      run.run.overrides.push_back(Override{a.path, text, a.mark, a.mark});
+    }
+    out.runs.push_back(std::move(run));
   }
 }
 
@@ -203,10 +290,12 @@ LoadResult<SweepFile> loadSweepFile(const std::string& path) {
   }
   const Node* grid = r.node("grid");
   const Node* runs = r.node("runs");
+  const Node* random = r.node("random");
   r.finish();
-  if ((grid == nullptr) == (runs == nullptr)) {
-    diags.error(doc.value->mark, "sweep: give exactly one of 'grid' or 'runs'");
+  if ((grid != nullptr) + (runs != nullptr) + (random != nullptr) != 1) {
+    diags.error(doc.value->mark, "sweep: give exactly one of 'grid', 'runs' or 'random'");
   }
+  if (random != nullptr) expandRandom(*random, base, out, diags);
   if (grid != nullptr) {
     // Axes: PATH: [values]. Each value is checked on its own against the
     // base (sum of axis lengths loads, not their product).

@@ -2,6 +2,9 @@
 // regression-case and sweep file formats.
 #include <gtest/gtest.h>
 
+#include <set>
+#include <string>
+
 #include "scenes/batch.h"
 #include "scenes/scene_loader.h"
 #include "scenes/scoring.h"
@@ -107,7 +110,50 @@ TEST(SweepFiles, GridExpandsRowMajorAndChecksEveryValue) {
                                     "grid:\n  duration_s: [10, -5]\n");  // 5:20
   EXPECT_EQ(formatAll(loadSweepFile(bad).diagnostics), bad + ":5:20: error: scene: 'duration_s' must be > 0 s, got -5\n");
   const std::string both = dir.write("both.yaml", "kind: sweep\nname: b\nbase: {scene: " + scene + "}\n");
-  EXPECT_EQ(formatAll(loadSweepFile(both).diagnostics), both + ":1:1: error: sweep: give exactly one of 'grid' or 'runs'\n");
+  EXPECT_EQ(formatAll(loadSweepFile(both).diagnostics), both + ":1:1: error: sweep: give exactly one of 'grid', 'runs' or 'random'\n");
+}
+
+// Seeded random samples from continuous (and integer) ranges. The draw is
+// checked against the one value the C++ standard fixes for std::mt19937_64:
+// the 10000th output of a generator seeded 5489 is 9981545732273789042. Over
+// [0, 2^64) the mapping u = top 53 bits / 2^53 gives exactly that output with
+// its low 11 bits cleared, so run 9999 must carry it.
+TEST(SweepFiles, RandomRangesDrawFromTheStandardGenerator) {
+  TempDir dir;
+  const std::string scene = sourcePath("scenes/robosoft2018.yaml");
+  const std::string path = dir.write("random.yaml",
+                                     "kind: sweep\nname: mc\n"
+                                     "base: {scene: " + scene + "}\n"
+                                     "random:\n  count: 10000\n  seed: 5489\n  ranges:\n"
+                                     "    robot.base.position_m.0: [0, 1.8446744073709552e19]\n"
+                                     "    robot.base.position_m.1: [2.0, 4.0]\n"
+                                     "    duration_s: [1, 3]\n");
+  const LoadResult<SweepFile> s = loadSweepFile(path);
+  ASSERT_TRUE(s.ok()) << formatAll(s.diagnostics);
+  ASSERT_EQ(s.value->runs.size(), 10000u);
+  EXPECT_EQ(s.value->runs[9999].name, "mc/9999");
+  // The three axes draw in file order within a run: run k takes outputs
+  // 3k+1 .. 3k+3 (1-based), so output 10000 is axis 0 of run 3333.
+  const double expected = static_cast<double>((9981545732273789042ULL >> 11) << 11);
+  EXPECT_EQ(std::stod(s.value->runs[3333].run.overrides[0].value), expected);
+  double sum = 0.0;
+  std::set<std::string> ints;
+  for (const SweepRun& r : s.value->runs) {
+    const double y = std::stod(r.run.overrides[1].value);
+    EXPECT_GE(y, 2.0);
+    EXPECT_LT(y, 4.0);
+    sum += y;
+    ints.insert(r.run.overrides[2].value);
+  }
+  // Mean of U(2, 4) over 10000 draws: 3, standard error 0.577 / 100 = 0.006; 5 sigma.
+  EXPECT_NEAR(sum / 10000.0, 3.0, 0.03);
+  // Integer ends give integers, both ends included.
+  EXPECT_EQ(ints, (std::set<std::string>{"1", "2", "3"}));
+
+  const std::string bad = dir.write("badr.yaml",
+                                    "kind: sweep\nname: b\nbase: {scene: " + scene + "}\n"
+                                    "random: {count: 2, seed: 1, ranges: {duration_s: [5, 5]}}\n");
+  EXPECT_EQ(formatAll(loadSweepFile(bad).diagnostics), bad + ":4:50: error: sweep random: 'duration_s' needs lo < hi\n");
 }
 
 }  // namespace
