@@ -1,10 +1,13 @@
-// bench_body: cost of one 1 ms physics step of the vine body lying on flat ground while it grows, against link
-// count (competition robot, l = 2.5 cm: 400 links = 10 m), with and without freezing; and the same number of bare
-// Bullet capsules joined by btPoint2PointConstraint on the same plane with the same solver settings, built here.
-// Counters: link_steps_per_s, real_time_factor (simulated time / wall time), frozen (links frozen at the end).
+// bench_body: cost of one physics step of the vine body lying on flat ground while it grows, against link count
+// (competition robot, l = 2.5 cm: 400 links = 10 m), with and without freezing; and the same number of bare Bullet
+// capsules joined by btPoint2PointConstraint on the same plane with the same solver settings, built here.
+// Arguments: link count, physics step h [us] (1 ms: the scenes' step; 5 and 10 ms: stable since the chain's joint
+// rows are solved as one block, warm_start_solver.h). VineSimConfig's default 30 solver iterations throughout.
+// Counters: link_steps_per_s, real_time_factor (simulated time / CPU time), frozen (links frozen at the end).
 // Compare CPU time, not wall time, on a shared machine.
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <memory>
 #include <vector>
 
@@ -14,18 +17,17 @@
 
 namespace {
 
-constexpr double kH = 1e-3;
-
-void report(benchmark::State& state, int links) {
+void report(benchmark::State& state, int links, double h_s) {
   state.counters["link_steps_per_s"] =
       benchmark::Counter(static_cast<double>(links) * static_cast<double>(state.iterations()),
                          benchmark::Counter::kIsRate);
   state.counters["real_time_factor"] =
-      benchmark::Counter(kH * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+      benchmark::Counter(h_s * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
 void vineOnFloor(benchmark::State& state, bool freeze) {
   const int links = static_cast<int>(state.range(0));
+  const double h = 1e-6 * static_cast<double>(state.range(1));
   vine::sim::VineSimConfig c;
   c.robot = vine::model::competitionRobot();
   c.initial_length_m = links * c.robot.link_length_m;
@@ -37,11 +39,12 @@ void vineOnFloor(benchmark::State& state, bool freeze) {
   settle.body_pressure_pa = 10e3;
   // Settle long enough for freezing to reach its steady state (the body freezes from the base outward within
   // ~2.5 s, measured); the run without freezing gets the same history.
-  for (int i = 0; i < 3000; ++i) sim.step(settle, kH);
+  const long settle_steps = std::lround(3.0 / h);
+  for (long i = 0; i < settle_steps; ++i) sim.step(settle, h);
   vine::sim::BodyInputs grow = settle;
   grow.growth_speed_mps = 0.02;
-  for (auto _ : state) sim.step(grow, kH);
-  report(state, links);
+  for (auto _ : state) sim.step(grow, h);
+  report(state, links, h);
   state.counters["frozen"] = sim.body().frozenLinks();
 }
 
@@ -51,6 +54,7 @@ void BM_VineOnFloorFrozen(benchmark::State& state) { vineOnFloor(state, true); }
 // Bare baseline: capsules of the same size and mass, ball joints, no laws, no growth.
 void BM_BareRigidChain(benchmark::State& state) {
   const int links = static_cast<int>(state.range(0));
+  const double h = 1e-6 * static_cast<double>(state.range(1));
   const vine::model::RobotDescription d = vine::model::competitionRobot();
   vine::sim::WorldSettings ws;
   ws.solver_iterations = 30;
@@ -77,18 +81,27 @@ void BM_BareRigidChain(benchmark::State& state) {
       world.world().addConstraint(joints.back().get(), true);
     }
   }
-  for (int i = 0; i < 500; ++i) world.step(kH);
-  for (auto _ : state) world.step(kH);
-  report(state, links);
+  for (int i = 0; i < 500; ++i) world.step(h);
+  for (auto _ : state) world.step(h);
+  report(state, links, h);
   for (auto it = joints.rbegin(); it != joints.rend(); ++it) world.world().removeConstraint(it->get());
   for (auto it = bodies.rbegin(); it != bodies.rend(); ++it) world.world().removeRigidBody(it->get());
 }
 
 }  // namespace
 
-BENCHMARK(BM_VineOnFloor)->Arg(50)->Arg(80)->Arg(100)->Arg(200)->Arg(400)->Arg(500)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_VineOnFloorFrozen)->Arg(50)->Arg(80)->Arg(100)->Arg(200)->Arg(400)->Arg(500)
-    ->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_BareRigidChain)->Arg(50)->Arg(80)->Arg(100)->Arg(200)->Arg(400)->Arg(500)->Unit(benchmark::kMicrosecond);
+void linkCounts(benchmark::internal::Benchmark* b) {
+  for (int links : {50, 80, 100, 200, 400, 500}) b->Args({links, 1000});
+}
+// The 2 m and 10 m robot at the larger steps.
+void largeSteps(benchmark::internal::Benchmark* b) {
+  for (int h_us : {5000, 10000}) {
+    for (int links : {80, 400}) b->Args({links, h_us});
+  }
+}
+
+BENCHMARK(BM_VineOnFloor)->Apply(linkCounts)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_VineOnFloorFrozen)->Apply(linkCounts)->Apply(largeSteps)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_BareRigidChain)->Apply(linkCounts)->Unit(benchmark::kMicrosecond);
 
 BENCHMARK_MAIN();

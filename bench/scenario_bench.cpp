@@ -22,8 +22,9 @@ namespace {
 
 constexpr double kJitoshoRealTimeFactor = 10.0 / 3.0;  // 10 ms step in 3.0 ms (their Sec. IV-A)
 
+// Argument: physics step [us]: 1 ms (the scenes' step) and Jitosho et al.'s 10 ms.
 void BM_JitoshoObstacle(benchmark::State& state) {
-  const double h = 1e-3;
+  const double h = 1e-6 * static_cast<double>(state.range(0));
   const double duration = 4.0;
   for (auto _ : state) {
     state.PauseTiming();
@@ -49,7 +50,7 @@ void BM_JitoshoObstacle(benchmark::State& state) {
   state.counters["real_time_factor"] = benchmark::Counter(rtf, benchmark::Counter::kIsRate);
   state.counters["x_jitosho"] = benchmark::Counter(rtf / kJitoshoRealTimeFactor, benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_JitoshoObstacle)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_JitoshoObstacle)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 void runScene(benchmark::State& state, const std::string& file, double seconds) {
   auto loaded = vine::scenes::loadScene(std::string(VINESIM_SOURCE_DIR) + "/scenes/" + file);

@@ -7,10 +7,11 @@
 //    along its whole length; and multibody contacts get no split impulse and no CCD.
 //  * rigid bodies + point constraints cost 1.7-2.2 ms for the same 500 links, linear in N, and freezing settled
 //    links (static bodies, disabled joints) removes them from the solver entirely, so the cost follows the
-//    active length. Their weakness, stretch under tension, is small here: the everted body carries little
-//    tension (the pressure end-load acts on the tip, the tail is not in the chain), we run 30 iterations, and
-//    WarmStartSolver starts every joint row from last step's load, so static loads converge across steps.
-//  * a multibody window over the active distal part is the upgrade path; it would implement ChainBackend.
+//    active length. Their weakness under PGS, unconverged (stretching, springy) joints, is removed by
+//    WarmStartSolver, which solves all joint rows of the chain exactly as one block-tridiagonal system in O(N)
+//    inside every solver iteration: the multibody's exact joints without its dense contact rows. Measured: with
+//    PGS joint rows the body diverged at h >= 4 ms; with the block solve it is stable and converged at 10 ms
+//    (warm_start_solver.h), so a multibody window was not needed for the larger step.
 // Shapes: capsules of radius R and cylinder length l (ends overlap neighbours; pairs of pieces closer than
 // collision_skip along the chain are filtered out, farther ones may self-collide). The tip body is a capsule of
 // the same size whose distal end is the tip; its proximal part telescopes inside the last link.

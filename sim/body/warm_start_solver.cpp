@@ -15,6 +15,10 @@ VineJoint* vineJointOf(const btSolverConstraint& row) {
   return static_cast<VineJoint*>(c);
 }
 
+bool unbounded(const btSolverConstraint& row) {
+  return row.m_lowerLimit <= -SIMD_INFINITY && row.m_upperLimit >= SIMD_INFINITY;
+}
+
 }  // namespace
 
 btScalar WarmStartSolver::solveGroupCacheFriendlySetup(btCollisionObject** bodies, int num_bodies,
@@ -44,7 +48,167 @@ btScalar WarmStartSolver::solveGroupCacheFriendlySetup(btCollisionObject** bodie
     a.internalApplyImpulse(row.m_contactNormal1 * a.internalGetInvMass(), row.m_angularComponentA, impulse);
     b.internalApplyImpulse(row.m_contactNormal2 * b.internalGetInvMass(), row.m_angularComponentB, impulse);
   }
+  buildChainBlock();
   return r;
+}
+
+WarmStartSolver::Vector6 WarmStartSolver::bodyVelocity(int body) const {
+  const btSolverBody& b = m_tmpSolverBodyPool[body];
+  Vector6 v;
+  v << b.m_deltaLinearVelocity.x(), b.m_deltaLinearVelocity.y(), b.m_deltaLinearVelocity.z(),
+      b.m_deltaAngularVelocity.x(), b.m_deltaAngularVelocity.y(), b.m_deltaAngularVelocity.z();
+  return v;
+}
+
+void WarmStartSolver::buildChainBlock() {
+  // Which pool rows belong to which joint, in chain order (sorting the small records, not the blocks).
+  order_.clear();
+  const VineJoint* previous = nullptr;
+  bool bounded_taken = false;
+  for (int i = 0; i < m_tmpSolverNonContactConstraintPool.size(); ++i) {
+    const btSolverConstraint& row = m_tmpSolverNonContactConstraintPool[i];
+    const VineJoint* joint = vineJointOf(row);
+    if (joint == nullptr || joint->getRigidBodyB().isStaticOrKinematicObject()) {
+      previous = nullptr;
+      continue;
+    }
+    if (joint != previous) {
+      order_.push_back(JointRows{joint->getRigidBodyB().getUserIndex(), {-1, -1, -1, -1, -1, -1}, 0});
+    }
+    previous = joint;
+    // One bounded row (the growth motor) can be clamped exactly in the block; any further one would stay with PGS.
+    if (!unbounded(row)) {
+      if (bounded_taken) continue;
+      bounded_taken = true;
+    }
+    JointRows& jr = order_.back();
+    jr.rows[jr.used++] = i;
+  }
+  std::stable_sort(order_.begin(), order_.end(),
+                   [](const JointRows& x, const JointRows& y) { return x.order_key < y.order_key; });
+  block_.resize(order_.size());
+  motor_joint_ = -1;
+  motor_row_ = -1;
+  for (std::size_t i = 0; i < block_.size(); ++i) {
+    BlockJoint& bj = block_[i];
+    std::copy(std::begin(order_[i].rows), std::end(order_[i].rows), std::begin(bj.rows));
+    for (int s = 0; s < 2; ++s) {
+      bj.jacobian[s].setZero();
+      bj.mobility[s].setZero();
+    }
+    bj.rhs.setZero();
+    bj.compliance.setZero();
+    for (int k = 0; k < 6; ++k) {
+      if (bj.rows[k] < 0) continue;
+      btSolverConstraint& row = m_tmpSolverNonContactConstraintPool[bj.rows[k]];
+      bj.body[0] = row.m_solverBodyIdA;
+      bj.body[1] = row.m_solverBodyIdB;
+      const btVector3* lin[2] = {&row.m_contactNormal1, &row.m_contactNormal2};
+      const btVector3* ang[2] = {&row.m_relpos1CrossNormal, &row.m_relpos2CrossNormal};
+      const btVector3* ang_mob[2] = {&row.m_angularComponentA, &row.m_angularComponentB};
+      for (int s = 0; s < 2; ++s) {
+        const btSolverBody& body = m_tmpSolverBodyPool[bj.body[s]];
+        // The velocity change PGS applies per unit impulse (btSolverBody::internalApplyImpulse).
+        const btVector3 dv = *lin[s] * body.m_invMass * body.m_linearFactor;
+        const btVector3 dw = *ang_mob[s] * body.m_angularFactor;
+        for (int c = 0; c < 3; ++c) {
+          bj.jacobian[s](k, c) = (*lin[s])[c];
+          bj.jacobian[s](k, 3 + c) = (*ang[s])[c];
+          bj.mobility[s](c, k) = dv[c];
+          bj.mobility[s](3 + c, k) = dw[c];
+        }
+      }
+      if (!unbounded(row)) {
+        motor_joint_ = static_cast<int>(i);
+        motor_row_ = k;
+      }
+      bj.rhs[k] = row.m_rhs / row.m_jacDiagABInv;
+      bj.compliance[k] = row.m_cfm / row.m_jacDiagABInv;
+      row.m_overrideNumSolverIterations = 0;  // PGS skips the row; solveChainBlock() owns it
+    }
+    // D_i = K_ii + C_i (+ 1 on padding rows), L_i = K_{i,i-1} through the bodies the two joints share.
+    Matrix6 d = bj.jacobian[0] * bj.mobility[0] + bj.jacobian[1] * bj.mobility[1];
+    for (int k = 0; k < 6; ++k) d(k, k) += bj.rows[k] < 0 ? 1.0 : bj.compliance[k];
+    if (i > 0) {
+      const BlockJoint& prev = block_[i - 1];
+      Matrix6 l = Matrix6::Zero();
+      for (int s = 0; s < 2; ++s) {
+        for (int t = 0; t < 2; ++t) {
+          if (bj.body[s] == prev.body[t]) l += bj.jacobian[s] * prev.mobility[t];
+        }
+      }
+      // Block LDL^T: W_i = L_i S_{i-1}^-1, S_i = D_i - W_i L_i^T.
+      bj.lower = prev.pivot.solve(l.transpose()).transpose();
+      d -= bj.lower * l.transpose();
+    }
+    bj.pivot.compute(d);
+  }
+  work_.resize(block_.size());
+  if (motor_joint_ >= 0) {
+    motor_response_.assign(block_.size(), Vector6::Zero());
+    motor_response_[static_cast<std::size_t>(motor_joint_)][motor_row_] = 1.0;
+    solveInPlace(motor_response_);
+  }
+}
+
+void WarmStartSolver::solveInPlace(std::vector<Vector6>& x) const {
+  const std::size_t n = block_.size();
+  for (std::size_t i = 1; i < n; ++i) x[i] -= block_[i].lower * x[i - 1];
+  x[n - 1] = block_[n - 1].pivot.solve(x[n - 1]);
+  for (std::size_t i = n - 1; i-- > 0;) x[i] = block_[i].pivot.solve(x[i]) - block_[i + 1].lower.transpose() * x[i + 1];
+}
+
+void WarmStartSolver::solveChainBlock() {
+  const std::size_t n = block_.size();
+  if (n == 0) return;
+  // Residual of every block row, (rhs - cfm lambda) / jacDiagABInv - J dv: the PGS row update before clamping.
+  for (std::size_t i = 0; i < n; ++i) {
+    const BlockJoint& bj = block_[i];
+    Vector6 lambda = Vector6::Zero();
+    for (int k = 0; k < 6; ++k) {
+      if (bj.rows[k] >= 0) lambda[k] = m_tmpSolverNonContactConstraintPool[bj.rows[k]].m_appliedImpulse;
+    }
+    work_[i] = bj.rhs - bj.compliance.cwiseProduct(lambda) - bj.jacobian[0] * bodyVelocity(bj.body[0]) -
+               bj.jacobian[1] * bodyVelocity(bj.body[1]);
+  }
+  solveInPlace(work_);
+  if (motor_joint_ >= 0) {
+    // Hold the motor at the bound its unbounded solution crosses: subtract the response to the multiplier mu
+    // that makes its increment land there (x - mu K^-1 e_m has x_m = target and satisfies every other row).
+    const std::size_t m = static_cast<std::size_t>(motor_joint_);
+    const btSolverConstraint& row = m_tmpSolverNonContactConstraintPool[block_[m].rows[motor_row_]];
+    const double increment = work_[m][motor_row_];
+    const double target =
+        std::clamp(row.m_appliedImpulse + increment, static_cast<double>(row.m_lowerLimit),
+                   static_cast<double>(row.m_upperLimit)) - row.m_appliedImpulse;
+    if (target != increment) {
+      const double mu = (increment - target) / motor_response_[m][motor_row_];
+      for (std::size_t i = 0; i < n; ++i) work_[i] -= mu * motor_response_[i];
+      work_[m][motor_row_] = target;  // exactly at the bound, without round-off
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    const BlockJoint& bj = block_[i];
+    for (int k = 0; k < 6; ++k) {
+      if (bj.rows[k] >= 0) m_tmpSolverNonContactConstraintPool[bj.rows[k]].m_appliedImpulse += work_[i][k];
+    }
+    for (int s = 0; s < 2; ++s) {
+      btSolverBody& body = m_tmpSolverBodyPool[bj.body[s]];
+      const Vector6 dv = bj.mobility[s] * work_[i];
+      body.m_deltaLinearVelocity += btVector3(dv[0], dv[1], dv[2]);
+      body.m_deltaAngularVelocity += btVector3(dv[3], dv[4], dv[5]);
+    }
+  }
+}
+
+btScalar WarmStartSolver::solveSingleIteration(int iteration, btCollisionObject** bodies, int num_bodies,
+                                               btPersistentManifold** manifolds, int num_manifolds,
+                                               btTypedConstraint** constraints, int num_constraints,
+                                               const btContactSolverInfo& info, btIDebugDraw* debug) {
+  solveChainBlock();
+  return btSequentialImpulseConstraintSolver::solveSingleIteration(iteration, bodies, num_bodies, manifolds,
+                                                                   num_manifolds, constraints, num_constraints, info,
+                                                                   debug);
 }
 
 btScalar WarmStartSolver::solveGroupCacheFriendlyFinish(btCollisionObject** bodies, int num_bodies,

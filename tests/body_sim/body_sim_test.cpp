@@ -153,6 +153,60 @@ TEST(BodySim, PressureRatioCurvature) {
   EXPECT_LT(worst, 1e-3);  // 1e-3 /m: round-off of the pose-derived joint angles; the law gives exactly 0
 }
 
+// Link-length independence (issue 3): the discretisation length l is a numerical choice, so halving or doubling it
+// must not move the body. The joint law is written per length (curvature theta / l, moment per joint = M(kappa)),
+// and the per-joint damping and torsion constants, which RobotDescription gives at its own link_length_m, are
+// rescaled to l with model::jointBendingDamping / jointTorsionStiffness (linkLengthConfig), so a 2.5 cm and a
+// 5 cm chain approximate the same continuous rod. Compared: the tip position (a) at rest without gravity with one
+// actuator at P_a / P = 1 (as PressureRatioCurvature), (b) after a steered growth on the floor. Tolerance 5 % of
+// the body length (issue 3): a chain of straight links joined at the link ends follows a smooth curve of
+// curvature kappa with an error of order kappa l L / 2 at the tip (the first link already turns by kappa l at the
+// base joint), 1.5 cm for (a) between l = 2.5 and 5 cm, well inside the 2.5 cm tolerance of a 0.5 m body.
+VineSimConfig linkLengthConfig(double link_length_m, double initial_length_m, bool gravity, double base_height_m) {
+  const model::RobotDescription reference = model::competitionRobot();
+  VineSimConfig c = config(link_length_m, initial_length_m, gravity, base_height_m);
+  c.robot.joint_damping_nms_per_rad = model::jointBendingDamping(reference, link_length_m);
+  c.robot.torsion_stiffness_nm_per_rad = model::jointTorsionStiffness(reference, link_length_m);
+  return c;
+}
+
+Eigen::Vector3d restingTipWithActuator(double link_length_m) {
+  VineSimConfig c = linkLengthConfig(link_length_m, 0.5, false, 0.0);
+  c.freeze.enabled = false;
+  VineSim sim(c);
+  const double p = 14e3;
+  run(sim, inputs(0.0, p, p, 0.0, 0.0), 3.0);  // the free chain swings slowly (light joint damping): settle 3 s
+  return sim.body().tipPosition();
+}
+
+Eigen::Vector3d steeredTipOnFloor(double link_length_m) {
+  const double R = model::competitionRobot().body_radius_m;
+  VineSim sim(linkLengthConfig(link_length_m, 1.0, true, R));
+  sim.addGroundPlane(0.0, SurfaceProperties{0.5});
+  run(sim, inputs(0.0, 14e3), 0.5);                    // settle the 1 m body on the floor
+  run(sim, inputs(0.1, 14e3, 1.5e3, 0.0, 0.0), 3.0);  // grow 0.3 m while steering with one actuator
+  return sim.body().tipPosition();
+}
+
+TEST(BodySim, LinkLengthIndependence) {
+  const Eigen::Vector3d a_short = restingTipWithActuator(0.025);
+  const Eigen::Vector3d a_long = restingTipWithActuator(0.05);
+  std::printf("link length, actuator at P: tip (%.4f, %.4f, %.4f) at l = 2.5 cm, (%.4f, %.4f, %.4f) at 5 cm, "
+              "difference %.4f m\n", a_short.x(), a_short.y(), a_short.z(), a_long.x(), a_long.y(), a_long.z(),
+              (a_short - a_long).norm());
+  EXPECT_LT((a_short - a_long).norm(), 0.05 * 0.5);
+  // The bent body must actually have bent, or the comparison says nothing: the tip leaves the base axis by more
+  // than 10 % of the length (the model's 2.3 /m over 0.5 m turns the tip by 1.2 rad).
+  EXPECT_GT(std::hypot(a_short.y(), a_short.z()), 0.05);
+  const Eigen::Vector3d b_short = steeredTipOnFloor(0.025);
+  const Eigen::Vector3d b_long = steeredTipOnFloor(0.05);
+  std::printf("link length, steered growth: tip (%.4f, %.4f, %.4f) at l = 2.5 cm, (%.4f, %.4f, %.4f) at 5 cm, "
+              "difference %.4f m\n", b_short.x(), b_short.y(), b_short.z(), b_long.x(), b_long.y(), b_long.z(),
+              (b_short - b_long).norm());
+  EXPECT_LT((b_short - b_long).norm(), 0.05 * 1.3);  // 5 % of the 1.3 m body
+  EXPECT_GT(std::abs(b_short.y()), 0.05);            // it steered
+}
+
 // Buckling: a straight 0.6 m body clamped at the base (no gravity) grows into a frictionless wall; the stalled tip
 // then pushes on it with the growth thrust p pi R^2 - T_tail (the motor's cap), which compresses the body. The
 // tail tension sets the push. Above the Euler-Engesser load of a clamped-free column (model::axialBucklingLoad,
