@@ -33,6 +33,7 @@ void vineOnFloor(benchmark::State& state, bool freeze) {
   c.initial_length_m = links * c.robot.link_length_m;
   c.base_position_m = Eigen::Vector3d(0, 0, c.robot.body_radius_m);
   c.freeze.enabled = freeze;
+  c.solver_iterations = static_cast<int>(state.range(2));
   vine::sim::VineSim sim(c);
   sim.addGroundPlane(0.0, vine::sim::SurfaceProperties{0.5});
   vine::sim::BodyInputs settle;
@@ -90,14 +91,17 @@ void BM_BareRigidChain(benchmark::State& state) {
 
 }  // namespace
 
+// Arguments: links, step [us], solver iterations (the bare chain always uses 30).
 void linkCounts(benchmark::internal::Benchmark* b) {
-  for (int links : {50, 80, 100, 200, 400, 500}) b->Args({links, 1000});
+  for (int links : {50, 80, 100, 200, 400, 500}) b->Args({links, 1000, 30});
 }
-// The 2 m and 10 m robot at the larger steps.
+// The 2 m and 10 m robot at the larger steps; at 10 ms also with 20 iterations, which passes every body test
+// at 1 ms and keeps the flat-ground results (the block solve converges the joints in each iteration).
 void largeSteps(benchmark::internal::Benchmark* b) {
   for (int h_us : {5000, 10000}) {
-    for (int links : {80, 400}) b->Args({links, h_us});
+    for (int links : {80, 400}) b->Args({links, h_us, 30});
   }
+  for (int links : {80, 400}) b->Args({links, 10000, 20});
 }
 
 BENCHMARK(BM_VineOnFloor)->Apply(linkCounts)->Unit(benchmark::kMicrosecond);
