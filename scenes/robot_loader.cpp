@@ -180,8 +180,12 @@ std::optional<RobotConfig> compileRobot(const Node& root, const std::string& sou
   }
   if (const Node* n = r.node("discretisation")) {
     MapReader m(*n, diags, "robot discretisation");
+    const double preset_link_m = b.link_length_m;
     readIf(m.quantity("link_length", dim::length(), Need::Optional, Range::positive()), b.link_length_m);
-    readIf(m.number("joint_damping_nms_per_rad", Need::Optional, Range::nonNegative()), b.joint_damping_nms_per_rad);
+    const std::optional<double> c_joint = m.number("joint_damping_nms_per_rad", Need::Optional, Range::nonNegative());
+    // The preset's per-joint damping is for its link length: keep the damping per body length when only the
+    // link length changes (a joint spans l, so per-joint damping scales as 1/l), as jointBendingDamping() does.
+    b.joint_damping_nms_per_rad = c_joint.value_or(b.joint_damping_nms_per_rad * preset_link_m / b.link_length_m);
     const std::optional<double> k = m.number("torsion_stiffness_nm_per_rad", Need::Optional, Range::nonNegative());
     explicit_torsion = k.has_value();
     readIf(k, b.torsion_stiffness_nm_per_rad);

@@ -226,6 +226,18 @@ TEST(Robot, PresetsAndRangeChecks) {
   const LoadResult<RobotConfig> t = loadRobot(thick);
   ASSERT_TRUE(t.ok()) << formatAll(t.diagnostics);
   EXPECT_DOUBLE_EQ(t.value->body.wall_areal_density_kgpm2, 920.0 * 0.1e-3);  // LDPE 920 kg/m^3
+  // Longer links: the per-joint torsion spring and damping follow, so that their values per body length stay
+  // the preset's (a joint spans l: per-joint constants scale as 1/l). Preset: 1e-2 N m s/rad at 2.5 cm.
+  const std::string longer = dir.write("l.yaml", "preset: competition\ndiscretisation: {link_length_cm: 5}\n");
+  const LoadResult<RobotConfig> l = loadRobot(longer);
+  ASSERT_TRUE(l.ok()) << formatAll(l.diagnostics);
+  const model::RobotDescription p = model::competitionRobot();
+  EXPECT_DOUBLE_EQ(l.value->body.joint_damping_nms_per_rad, p.joint_damping_nms_per_rad * 0.025 / 0.05);
+  EXPECT_NEAR(l.value->body.torsion_stiffness_nm_per_rad, p.torsion_stiffness_nm_per_rad * 0.025 / 0.05, 1e-12);
+  // Given explicitly, a value is kept as written.
+  const std::string given = dir.write("g.yaml", "preset: competition\n"
+                                                "discretisation: {link_length_cm: 5, joint_damping_nms_per_rad: 0.03}\n");
+  EXPECT_DOUBLE_EQ(loadRobot(given).value->body.joint_damping_nms_per_rad, 0.03);
 }
 
 TEST(Robot, BaseStationSectionStaysConsistentWithBodyAndController) {
