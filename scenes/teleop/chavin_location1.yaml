@@ -1,13 +1,22 @@
 # Operator script for Chavin Location 1 (scenes/chavin_location1.yaml),
 # driven from the tip camera the way an operator would: full pressure
-# throughout; full speed along the empty canal and duct; half speed at the
-# rock pile, steering up toward the opening the camera shows above the pile
-# and holding it while the tip climbs; straighten once the tip runs under the
-# ceiling; full speed again on the clear floor beyond, on to ~6 m.
-# Plane angles as measured on the twin (270 up, 90 down, 0 left, 180 right).
-# Measured on the twin: speed 1.0 grows ~10 cm/s (the paper's maximum
-# observed growth speed), speed 0.5 ~5 cm/s. The foot of the pile is ~1.65 m
-# from the base, its far end ~3.1 m (grown length along the passage).
+# throughout, and at every stage the joystick steers the tip toward the
+# next point the camera shows along the passage (`aim`, docs/file-formats.md:
+# bend = min(max_bend, gain x heading error), toward the point). Small bends
+# (10-12 deg) and gain 1: the pouch actuators lag 1-2 s, so a harder operator
+# swings the tip left-right (and every swing vents and refills a pouch along
+# the whole body, air the compressor must make up). Aim points sit 0.5-1 m
+# ahead on the passage centre line of scripts/gen_assets.py (l1_passage,
+# world = duct frame + (0.15, 0, 0.175)): it leaves the floor at world
+# x ~1.15 m, climbs to the ceiling (z ~0.29 m) by x ~1.95 m and runs under it
+# to the end of the pile (x ~2.4 m); beyond it the floor is clear.
+# Speed 1.0 on the empty canal and duct (~10 cm/s), 0.6 through the pile
+# (~5 cm/s), 1.0 again beyond it (~6 cm/s: the compressor's 470 cm^3/s free
+# air, not the motor, limits growth there).
+# Measured on the twin (t: tip world x, z): 14 s: 0.80, 0.04 (foot of the
+# pile ahead); 24 s: 1.37, 0.13 (climbing); 34 s: 1.82, 0.22; 44 s: 2.26,
+# 0.29 (under the ceiling); rock_fill gate passed at 47.8 s; 60 s: 3.27 m;
+# 5.97 m grown at 100 s.
 kind: teleop
 name: chavin_l1_operator
 interpolation: linear
@@ -20,28 +29,33 @@ keyframes:
     direction: grow
     bend: {angle_deg: 0, plane_deg: 270}
     estop: false
-  - name: rocks_ahead    # tip ~1.2 m: the pile fills the camera image; slow down
-    t_s: 11
+  - name: down_the_duct  # keep the tip on the line into the foot of the pile's passage
+    t_s: 4
+    aim: {point_m: [1.3, -0.03, 0.09], gain: 1.0, max_bend_deg: 10}
+  - name: rocks_ahead    # tip ~0.8 m: the pile fills the camera image; slow down
+    t_s: 12
     speed: 1.0
-  - t_s: 13
-    speed: 0.5
-  - name: aim_up         # tip at the foot of the pile (~1.6 m): steer up toward the opening
-    t_s: 20
-    bend: {angle_deg: 0, plane_deg: 270}
-  - t_s: 23
-    bend: {angle_deg: 20, plane_deg: 270}
-  - name: climb          # hold while the tip climbs the pile
-    t_s: 32
-    bend: {angle_deg: 20, plane_deg: 270}
-  - name: under_ceiling  # tip under the ceiling (~2.3 m): straighten
-    t_s: 38
-    bend: {angle_deg: 0, plane_deg: 270}
-  - name: past_pile      # tip over the far end of the pile (~3.2 m): full speed on the floor beyond
-    t_s: 48
-    speed: 0.5
-  - t_s: 50
+  - name: aim_up         # steer up the passage toward where it climbs the pile
+    t_s: 14
+    speed: 0.6
+    aim: {point_m: [1.8, 0.02, 0.25], gain: 1.0, max_bend_deg: 12}
+  - name: climb          # tip ~1.4 m, climbing: aim at the passage under the ceiling
+    t_s: 24
+    aim: {point_m: [2.4, 0.0, 0.28], gain: 1.0, max_bend_deg: 12}
+  - name: under_ceiling  # tip ~1.8 m: along the ceiling toward the end of the pile
+    t_s: 34
+    aim: {point_m: [3.2, 0.0, 0.25], gain: 1.0, max_bend_deg: 10}
+  - name: past_pile      # tip ~2.3 m, at the end of the pile: down the clear duct
+    t_s: 44
+    aim: {point_m: [4.5, 0.0, 0.10], gain: 1.0, max_bend_deg: 10}
+  - t_s: 48
+    speed: 0.6
+  - t_s: 50              # clear of the rocks: full speed
     speed: 1.0
-  - name: stop           # ~6.3 m grown
+  - name: on_the_floor   # tip ~3.3 m: along the duct floor
+    t_s: 60
+    aim: {point_m: [6.5, 0.0, 0.05], gain: 1.0, max_bend_deg: 10}
+  - name: stop           # ~6 m grown
     t_s: 96
     speed: 1.0
   - t_s: 98

@@ -1,12 +1,20 @@
 # Operator script for Chavin Location 3 (scenes/chavin_location3.yaml),
-# driven from the tip camera: grow at half speed along the level stretch
-# and let the ramp's floor lift the tip (no steering needed there); when the
-# camera shows the top of the ramp and the shaft opening above it, steer up
-# hard toward the opening, hold while the tip turns into the shaft, then
-# straighten and grow on up the shaft (its walls guide the tip).
-# Plane angles as measured on the twin (270 up, 90 down, 0 left, 180 right).
-# At speed 0.5 the tip advances ~5 cm/s; the ramp starts ~1.25 m and the
-# shaft ~2.45 m from the base (grown length).
+# driven from the tip camera: half speed throughout (~5 cm/s, ~4 cm/s in
+# the shaft). The joystick steers the tip toward what the camera shows
+# (`aim`, docs/file-formats.md: bend = min(max_bend, gain x heading error),
+# toward the point): along the level stretch at the ramp, up the ramp's
+# centre line, then at a point on the shaft's axis 1.5 m above its mouth
+# (duct centre line: level to x 0.65 m; ramp at 30 deg to the shaft mouth
+# at (1.69, 0, 0.775) m; shaft 30 x 30 cm up to z 2.275 m). The turn into
+# the shaft gets a larger cap (30 deg): the tip must turn 60 deg at the top
+# of the ramp. Once the tip is in the shaft the operator lets the joystick
+# go straight and the shaft's walls guide the tip up: holding a bend there
+# would curl the body (the pouches bend the whole body, not only its tip)
+# and the hunting of an aim costs pouch air the compressor must make up.
+# Measured on the twin (t: tip world x, z): 24 s: 0.83, 0.12 (foot of the
+# ramp); 36 s: 1.39, 0.44 (near its top); 45 s: 1.65, 0.73 (turning in);
+# 51 s: 1.79, 0.96 (in the shaft); tip 1 m up the shaft (z 1.775 m, the
+# scene's goal) at 68 s.
 kind: teleop
 name: chavin_l3_operator
 interpolation: linear
@@ -19,18 +27,19 @@ keyframes:
     direction: grow
     bend: {angle_deg: 0, plane_deg: 270}
     estop: false
-  - name: shaft_ahead    # tip ~2.15 m, near the top of the ramp: steer up toward the shaft
-    t_s: 36
+  - name: toward_ramp    # tip ~0.0 m, at the duct mouth: the ramp ahead
+    t_s: 10
+    aim: {point_m: [1.0, 0.0, 0.40], gain: 1.0, max_bend_deg: 10}
+  - name: up_the_ramp    # tip ~0.8 m, at the foot of the ramp: along its centre line
+    t_s: 24
+    aim: {point_m: [1.45, 0.0, 0.63], gain: 1.0, max_bend_deg: 12}
+  - name: shaft_ahead    # tip ~1.4 m, near the top: turn up into the shaft
+    t_s: 38
+    aim: {point_m: [1.69, 0.0, 2.3], gain: 1.0, max_bend_deg: 30}
+  - name: in_shaft       # tip in the shaft (z ~1 m): straight, the walls guide it
+    t_s: 52
     bend: {angle_deg: 0, plane_deg: 270}
-  - t_s: 39
-    bend: {angle_deg: 50, plane_deg: 270}
-  - name: in_shaft       # hold while the tip turns into the shaft
-    t_s: 50
-    bend: {angle_deg: 50, plane_deg: 270}
-  - name: climb          # straighten: the shaft walls guide the tip up
-    t_s: 54
-    bend: {angle_deg: 0, plane_deg: 270}
-  - name: stop           # ~4.2 m grown
+  - name: stop           # ~4 m grown
     t_s: 86
     speed: 0.5
   - t_s: 88
