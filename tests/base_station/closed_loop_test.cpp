@@ -136,20 +136,30 @@ TEST(BaseStationClosedLoop, StraightShortBodyRetractsCurvedLongBodyBuckles) {
 // capstan friction of the turn), but the tension it does pull already exceeds
 // what the curved body carries (M_w / sagitta), so it kinks: "retraction in
 // the tunnels always buckled". The same body straight and short inverts.
+// The archaeology robot 5 m out at full pressure, after a 90 degree turn spread over its length.
+struct CurvedFiveMetres {
+  controller::ControllerConfig cc = controller::archaeologyConfig();
+  ClosedLoop loop{bs::archaeologyStation(), cc, [this] {
+                    sim::BaseStationInit init;
+                    init.length_m = 5.0;
+                    init.p_volumes_pa = {cc.p_max_body_pa, 0.0, 0.0, 0.0};
+                    return init;
+                  }()};
+  sim::BodyFeedback fb = [] {
+    sim::BodyFeedback f;
+    f.curvature_per_m = 0.3;
+    f.turning_angle_rad = 0.3 * 5.0;
+    return f;
+  }();
+};
+
 TEST(BaseStationClosedLoop, StalledRetractionOfACurvedLongBodyBuckles) {
-  const auto cc = controller::archaeologyConfig();
-  sim::BaseStationInit init;
-  init.length_m = 5.0;
-  init.p_volumes_pa = {cc.p_max_body_pa, 0.0, 0.0, 0.0};
-  ClosedLoop loop(bs::archaeologyStation(), cc, init);
-  sim::BodyFeedback fb;
-  fb.curvature_per_m = 0.3;  // a 90 degree turn spread over 5 m
-  fb.turning_angle_rad = 0.3 * 5.0;
+  CurvedFiveMetres c;
   bool buckled = false;
-  loop.run(3.0, [](const sim::BaseStationState&) { return Operator{1.0, 1.0, +1, false}; },
-           [&](const sim::BaseStationState& s) { buckled = buckled || s.buckled; }, fb);
+  c.loop.run(3.0, [](const sim::BaseStationState&) { return Operator{1.0, 1.0, +1, false}; },
+             [&](const sim::BaseStationState& s) { buckled = buckled || s.buckled; }, c.fb);
   EXPECT_TRUE(buckled);
-  EXPECT_GT(loop.station().state().length_m, 5.0 - 1e-3);  // it did not invert
+  EXPECT_GT(c.loop.station().state().length_m, 5.0 - 1e-3);  // it did not invert
 }
 
 // Holding is not retracting: the same curved 5 m body with the slider at 0 in
@@ -159,14 +169,8 @@ TEST(BaseStationClosedLoop, StalledRetractionOfACurvedLongBodyBuckles) {
 // load (~1 N) is far below that tension (14 N measured), so counting the whole
 // tension as compression would flag it.
 TEST(BaseStationClosedLoop, HeldCurvedLongBodyDoesNotBuckle) {
-  const auto cc = controller::archaeologyConfig();
-  sim::BaseStationInit init;
-  init.length_m = 5.0;
-  init.p_volumes_pa = {cc.p_max_body_pa, 0.0, 0.0, 0.0};
-  ClosedLoop loop(bs::archaeologyStation(), cc, init);
-  sim::BodyFeedback fb;
-  fb.curvature_per_m = 0.3;
-  fb.turning_angle_rad = 0.3 * 5.0;
+  CurvedFiveMetres c;
+  ClosedLoop& loop = c.loop;
   bool buckled = false;
   double tension_max = 0.0;
   loop.run(3.0, [](const sim::BaseStationState&) { return Operator{1.0, 0.0, -1, false}; },
@@ -174,7 +178,7 @@ TEST(BaseStationClosedLoop, HeldCurvedLongBodyDoesNotBuckle) {
              buckled = buckled || s.buckled;
              tension_max = std::max(tension_max, s.tail_tension_n);
            },
-           fb);
+           c.fb);
   std::printf("held: tail tension max %.2f N, L %.4f m, buckled %d\n", tension_max, loop.station().state().length_m,
               static_cast<int>(buckled));
   EXPECT_GT(tension_max, 5.0);  // the motor really holds the tail (not a slack spool)
