@@ -7,7 +7,7 @@ add_executable(bench_controller controller_bench.cpp)
 target_link_libraries(bench_controller PRIVATE vine_controller benchmark::benchmark vinesim::options)
 
 add_executable(bench_scenario scenario_bench.cpp)
-target_link_libraries(bench_scenario PRIVATE vine_sim vine_scenes benchmark::benchmark vinesim::options)
+target_link_libraries(bench_scenario PRIVATE vine_sim vine_scenes vinesim::dep_bullet benchmark::benchmark vinesim::options)
 target_compile_definitions(bench_scenario PRIVATE VINESIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/body.cmake OPTIONAL)

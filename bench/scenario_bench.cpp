@@ -1,20 +1,25 @@
-// Whole-twin step rate (controller + base station + body + environment):
+// Step rate of whole scenarios:
 //  * Jitosho et al.'s published scenario (ICRA 2021, Sec. IV-A), rebuilt in
 //    3-D: a 30-link body growing at 40 mm/s past a circular obstacle of
 //    60 mm radius (a vertical cylinder) for 4 s. They report 3.0 ms of
 //    compute per 10 ms step, i.e. 3.3x real time; the counter `x_jitosho` is
-//    our real-time factor over theirs.
+//    our real-time factor over theirs. Like their simulator, this is the body
+//    with its growth, not the base station or controller.
 //  * each shipped scene for a fixed simulated time from its start, with its
-//    own teleop (rendering off): real-time factor.
+//    own teleop (rendering off), the whole twin (controller + base station +
+//    body + environment): real-time factor.
 // The bare body on the floor is in bench_body; this binary measures the
 // coupled step.
 #include <benchmark/benchmark.h>
+#include <btBulletDynamicsCommon.h>
 
 #include <cmath>
+#include <memory>
 #include <string>
 
 #include "model/robot_description.h"
 #include "scenes/scene_loader.h"
+#include "sim/body/physics_world.h"
 #include "sim/body/vine_sim.h"
 #include "sim/run/scenario.h"
 
@@ -22,7 +27,7 @@ namespace {
 
 constexpr double kJitoshoRealTimeFactor = 10.0 / 3.0;  // 10 ms step in 3.0 ms (their Sec. IV-A)
 
-// Argument: physics step [us]: 1 ms (the scenes' step) and Jitosho et al.'s 10 ms.
+// Arguments: physics step [us] (1 ms, the scenes' step, and Jitosho et al.'s 10 ms) and solver iterations.
 void BM_JitoshoObstacle(benchmark::State& state) {
   const double h = 1e-6 * static_cast<double>(state.range(0));
   const double duration = 4.0;
@@ -34,10 +39,13 @@ void BM_JitoshoObstacle(benchmark::State& state) {
     c.robot.link_length_m = 0.02;
     c.initial_length_m = 0.44;
     c.base_position_m = {0.0, 0.0, c.robot.body_radius_m};
+    c.solver_iterations = static_cast<int>(state.range(1));
     vine::sim::VineSim sim(c);
     sim.addGroundPlane(0.0, {0.3});
-    // The obstacle of radius 60 mm ahead and to the side of the tip's path, so the body grows past it in contact.
-    sim.addBox({0.06, 0.06, 0.1}, {0.55, 0.07, 0.1}, Eigen::Quaterniond::Identity(), 0.0, {0.3});
+    // The 60 mm-radius cylinder ahead and to the side of the tip's path (its surface 1.5 cm into the body's
+    // 2.5 cm radius at x = 0.55 m), so the body grows past it in contact.
+    sim.physicsWorld().addStatic(std::make_unique<btCylinderShapeZ>(btVector3(0.06, 0.06, 0.1)),
+                                 btTransform(btQuaternion::getIdentity(), btVector3(0.55, 0.07, 0.1)), {0.3});
     vine::sim::BodyInputs in;
     in.growth_speed_mps = 0.04;
     in.body_pressure_pa = 14e3;
@@ -50,7 +58,12 @@ void BM_JitoshoObstacle(benchmark::State& state) {
   state.counters["real_time_factor"] = benchmark::Counter(rtf, benchmark::Counter::kIsRate);
   state.counters["x_jitosho"] = benchmark::Counter(rtf / kJitoshoRealTimeFactor, benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_JitoshoObstacle)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_JitoshoObstacle)
+    ->Args({1000, 30})
+    ->Args({10000, 30})
+    ->Args({10000, 20})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3);
 
 void runScene(benchmark::State& state, const std::string& file, double seconds) {
   auto loaded = vine::scenes::loadScene(std::string(VINESIM_SOURCE_DIR) + "/scenes/" + file);
