@@ -117,7 +117,7 @@ TEST(SweepFiles, GridExpandsRowMajorAndChecksEveryValue) {
 // checked against the one value the C++ standard fixes for std::mt19937_64:
 // the 10000th output of a generator seeded 5489 is 9981545732273789042. Over
 // [0, 2^64) the mapping u = top 53 bits / 2^53 gives exactly that output with
-// its low 11 bits cleared, so run 9999 must carry it.
+// its low 11 bits cleared, and the draw that takes it is pinned below.
 TEST(SweepFiles, RandomRangesDrawFromTheStandardGenerator) {
   TempDir dir;
   const std::string scene = sourcePath("scenes/robosoft2018.yaml");
