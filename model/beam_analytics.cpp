@@ -50,9 +50,11 @@ double eccentricKinkLoad(double p_pa, double R_m, double eccentricity_m) {
   return 0.5 * std::numbers::pi * p_pa * R_m * R_m * R_m / eccentricity_m;
 }
 
-double frictionLimitedSteeredLength(const RobotDescription& d, double p_a_pa, double mu, double w_npm) {
-  const PouchMotor pouch(pouchWidth(d), d.pouch_length_m, d.pouch_theta_min_rad);
-  const double moment_nm = pouch.blockedForce(p_a_pa) * (d.body_radius_m + d.actuator_radius_m);
+double frictionLimitedSteeredLength(const RobotDescription& d, double p_a_pa, double p_body_pa, double tail_tension_n,
+                                    double mu, double w_npm) {
+  const SteeringActuators act(d);
+  const double moment_nm =
+      act.section(Eigen::Vector2d::Zero(), {p_a_pa, 0.0, 0.0}, p_body_pa, tail_tension_n).actuator_moment_nm.norm();
   return std::sqrt(2.0 * moment_nm / (mu * w_npm));
 }
 

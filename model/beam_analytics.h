@@ -26,9 +26,11 @@ double eccentricKinkLoad(double p_pa, double R_m, double eccentricity_m);
 // Steered length on flat ground (notes 5): the body-length actuators put the same moment M_a on every straight
 // section, and the only thing that holds a section straight is the Coulomb friction mu w on the body distal of it,
 // whose moment about the section is at most mu w s^2 / 2. The section at s from the tip stays put once
-// mu w s^2 / 2 >= M_a, so s* = sqrt(2 M_a / (mu w)). M_a is the single actuator's moment on a straight section:
-// blocked force F_b(p_a) at lever R + r_a about the centreline (the straight body itself carries no moment,
-// BendingLaw::moment(0) = 0, so the notes' margin F_a d - pi p R^3 alpha is F_b (R + r_a) here).
-double frictionLimitedSteeredLength(const RobotDescription& d, double p_a_pa, double mu, double w_npm);
+// mu w s^2 / 2 >= M_a, so s* = sqrt(2 M_a / (mu w)). M_a is one actuator's moment on a straight section at
+// actuator pressure p_a: its pull at zero bend contraction, F_b(p_a), bounded by what the wall carries,
+// N_0 = p pi R^2 - T_tail (SteeringActuators::section), at lever R + r_a about the centreline (the straight body
+// itself carries no moment, BendingLaw::moment(0) = 0). Above the pressure where F_b reaches N_0, s* is flat.
+double frictionLimitedSteeredLength(const RobotDescription& d, double p_a_pa, double p_body_pa, double tail_tension_n,
+                                    double mu, double w_npm);
 
 }  // namespace vine::model

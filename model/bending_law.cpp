@@ -56,17 +56,23 @@ BendingLaw::BendingLaw(const RobotDescription& d)
       membrane_rigidity_nm2_(d.wall_material.youngs_modulus_pa * kPi * d.body_radius_m * d.body_radius_m *
                              d.body_radius_m * d.wall_thickness_m) {}
 
-double BendingLaw::wrinklingMoment(double p_pa) const { return 0.5 * collapseMoment(p_pa); }
+double BendingLaw::pressureTension(double p_pa) const { return p_pa > 0.0 ? kPi * p_pa * radius_m_ * radius_m_ : 0.0; }
 
-double BendingLaw::collapseMoment(double p_pa) const {
-  return p_pa > 0.0 ? kPi * p_pa * radius_m_ * radius_m_ * radius_m_ : 0.0;
+double BendingLaw::collapseMomentAtWallTension(double wall_tension_n) const {
+  return std::max(0.0, wall_tension_n) * radius_m_;
 }
 
-double BendingLaw::preWrinkleStiffness(double p_pa) const {
-  // Notes 3.2 (Fichter; Le van & Wielgosz): EI_eff = E pi R^3 t + p pi R^4 / 2. The pressure part only adds
-  // stiffness while the wall is taut, so it is dropped for p <= 0.
-  const double r4 = radius_m_ * radius_m_ * radius_m_ * radius_m_;
-  return membrane_rigidity_nm2_ + (p_pa > 0.0 ? p_pa * kPi * r4 / 2.0 : 0.0);
+double BendingLaw::wrinklingMoment(double p_pa) const { return 0.5 * collapseMoment(p_pa); }
+
+double BendingLaw::collapseMoment(double p_pa) const { return collapseMomentAtWallTension(pressureTension(p_pa)); }
+
+double BendingLaw::preWrinkleStiffness(double p_pa) const { return stiffnessOfWall(pressureTension(p_pa)); }
+
+// Notes 3.2 (Fichter; Le van & Wielgosz): EI_eff = E pi R^3 t + (p A) I / S; the pressure term is the wall's axial
+// tension times I / S = R^2 / 2 of a thin tube, so it is N R^2 / 2 for whatever tension the wall carries, and it
+// only adds stiffness while the wall is taut.
+double BendingLaw::stiffnessOfWall(double wall_tension_n) const {
+  return membrane_rigidity_nm2_ + std::max(0.0, wall_tension_n) * 0.5 * radius_m_ * radius_m_;
 }
 
 double BendingLaw::wrinklingCurvature(double p_pa) const { return wrinklingMoment(p_pa) / preWrinkleStiffness(p_pa); }
@@ -85,10 +91,17 @@ double BendingLaw::wrinkleHalfAngle(double kappa_per_m, double p_pa) const {
 }
 
 double BendingLaw::moment(double kappa_per_m, double p_pa) const {
-  if (p_pa <= 0.0) return 0.0;
+  return momentAtWallTension(kappa_per_m, pressureTension(p_pa));
+}
+
+double BendingLaw::momentAtWallTension(double kappa_per_m, double wall_tension_n) const {
+  if (wall_tension_n <= 0.0) return 0.0;  // a slack membrane: the film's own bending (E pi R^3 t) is negligible
   const double k = std::abs(kappa_per_m);
-  if (k <= wrinklingCurvature(p_pa)) return preWrinkleStiffness(p_pa) * k;
-  return collapseMoment(p_pa) * std::min(1.0, wrinkledMomentRatio(wrinkleHalfAngle(k, p_pa)));
+  const double ei = stiffnessOfWall(wall_tension_n);
+  const double m_c = collapseMomentAtWallTension(wall_tension_n);
+  const double kw = 0.5 * m_c / ei;
+  if (k <= kw) return ei * k;
+  return m_c * std::min(1.0, wrinkledMomentRatio(halfAngleFromCurvatureRatio(k / kw)));
 }
 
 double BendingLaw::stiffness(double kappa_per_m, double p_pa) const {

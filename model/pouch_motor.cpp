@@ -7,51 +7,93 @@
 namespace vine::model {
 
 namespace {
+
 constexpr double kHalfPi = std::numbers::pi / 2.0;
+constexpr int kNewtonIterations = 60;      // safeguarded; quadratic convergence ends in < 8 in practice
+constexpr int kAxialIterations = 80;       // Illinois false position on the axial balance (~10 in practice)
+
+// Safeguarded Newton for an increasing f on [lo, hi] with f(lo) <= 0 <= f(hi); f returns {value, derivative}.
+template <class F>
+double increasingRoot(F f, double lo, double hi, double start) {
+  double t = std::clamp(start, lo, hi);
+  for (int it = 0; it < kNewtonIterations; ++it) {
+    const auto [v, dv] = f(t);
+    if (v == 0.0) return t;
+    if (v < 0.0) lo = t; else hi = t;
+    const double next = dv > 0.0 ? t - v / dv : 0.5 * (lo + hi);
+    const double stepped = (next <= lo || next >= hi) ? 0.5 * (lo + hi) : next;  // Newton left the bracket: bisect
+    // Quadratic convergence: a step below 1e-13 rad leaves an error at round-off.
+    const bool converged = std::abs(stepped - t) < 1e-13;
+    t = stepped;
+    if (converged || hi - lo < 1e-15) break;
+  }
+  return t;
 }
 
-PouchMotor::PouchMotor(double width_m, double length_m, double theta_min_rad)
-    : width_m_(width_m), length_m_(length_m), theta_min_rad_(theta_min_rad) {}
+}  // namespace
 
-double PouchMotor::contraction(double theta_rad) {
+// Why the film's stretch, and not the notes' cap theta >= theta_min = 0.3 rad: the ideal pouch law is unbounded at
+// zero contraction (F ~ p w L0 / theta), and the cap was an unmeasured number that alone set the blocked force
+// (52 N at 14 kPa for the competition robot, a moment on a straight section of 2.9 x its collapse moment). What
+// really bounds it is that an inflated face cannot be flat: each face is a circular arc of radius rho carrying the
+// membrane tension n = p rho (Laplace), which stretches the film by e = n / (E t). With the arc length
+// L0 (1 + e) = 2 rho theta, e = a (1 + e) / theta with a = p L0 / (2 E t), i.e. 1 + e = theta / (theta - a). The
+// chord along the pull is 2 rho sin(theta) = L0 sin(theta) / (theta - a), and the two faces pull on the seal with
+// 2 n w cos(theta) = p w L0 cos(theta) / (theta - a). At zero contraction sin(theta_0) = theta_0 - a, so
+// theta_0 ~ (6 a)^(1/3) = (3 p L0 / (E t))^(1/3): 0.50 rad and 30 N for the competition robot at 14 kPa (LDPE,
+// 0.05 mm, L0 = 3 cm), growing as p^(2/3). Both forms reduce to Niiyama's for a -> 0.
+PouchMotor::PouchMotor(double width_m, double length_m, double film_thickness_m, double film_modulus_pa)
+    : width_m_(width_m), length_m_(length_m), film_rigidity_npm_(film_thickness_m * film_modulus_pa) {}
+
+double PouchMotor::idealContraction(double theta_rad) {
   const double t = std::clamp(theta_rad, 0.0, kHalfPi);
   if (t < 1e-4) return t * t / 6.0;  // series of 1 - sin(t)/t; avoids cancellation
   return 1.0 - std::sin(t) / t;
 }
 
-double PouchMotor::maxContraction() { return 1.0 - 2.0 / std::numbers::pi; }
+double PouchMotor::idealMaxContraction() { return 1.0 - 2.0 / std::numbers::pi; }
 
-double PouchMotor::thetaFromContraction(double eps) {
+double PouchMotor::idealHalfAngle(double eps) {
   if (eps <= 0.0) return 0.0;
-  if (eps >= maxContraction()) return kHalfPi;
-  // eps(theta) is increasing on [0, pi/2]; eps ~ theta^2/6 gives the start. Safeguarded Newton.
-  double lo = 0.0;
-  double hi = kHalfPi;
-  double t = std::min(std::sqrt(6.0 * eps), kHalfPi);
-  for (int it = 0; it < 60; ++it) {
-    const double f = contraction(t) - eps;
-    if (f == 0.0) break;
-    if (f < 0.0) lo = t; else hi = t;
-    const double df = (std::sin(t) - t * std::cos(t)) / (t * t);  // d eps / d theta
-    const double next = (df > 0.0) ? t - f / df : 0.5 * (lo + hi);
-    if (next < lo || next > hi) {
-      t = 0.5 * (lo + hi);  // Newton left the bracket: bisect
-      continue;
-    }
-    // Quadratic convergence: a step below 1e-12 rad leaves an error at round-off.
-    const bool converged = std::abs(next - t) < 1e-12;
-    t = next;
-    if (converged) break;
-  }
-  return t;
+  if (eps >= idealMaxContraction()) return kHalfPi;
+  const auto f = [&](double t) {
+    const double df = t < 1e-4 ? t / 3.0 : (std::sin(t) - t * std::cos(t)) / (t * t);  // d eps / d theta
+    return std::pair{idealContraction(t) - eps, df};
+  };
+  return increasingRoot(f, 0.0, kHalfPi, std::sqrt(6.0 * eps));  // eps ~ theta^2 / 6
+}
+
+double PouchMotor::filmCompliance(double p_a_pa) const {
+  return std::max(0.0, p_a_pa) * length_m_ / (2.0 * film_rigidity_npm_);
+}
+
+double PouchMotor::maxContraction(double p_a_pa) const {
+  const double a = filmCompliance(p_a_pa);
+  return a < kHalfPi - 1.0 ? 1.0 - 1.0 / (kHalfPi - a) : 0.0;
+}
+
+double PouchMotor::halfAngle(double p_a_pa, double eps) const {
+  const double a = filmCompliance(p_a_pa);
+  if (!(a < kHalfPi - 1.0)) return kHalfPi;  // a film this soft balloons: the pouch cannot shorten at all
+  // theta_0: theta - sin(theta) = a (increasing), ~ (6 a)^(1/3).
+  const auto flat = [&](double t) { return std::pair{t - std::sin(t) - a, 1.0 - std::cos(t)}; };
+  const double theta0 = a > 0.0 ? increasingRoot(flat, 0.0, kHalfPi, std::cbrt(6.0 * a)) : 0.0;
+  if (eps <= 0.0) return theta0;
+  if (eps >= maxContraction(p_a_pa)) return kHalfPi;
+  // eps(theta) = 1 - sin(theta) / (theta - a), increasing on [theta_0, pi/2]; the film makes the angle for a given
+  // contraction larger than the ideal one, which therefore starts Newton from below.
+  const auto f = [&](double t) {
+    const double d = t - a;
+    return std::pair{1.0 - std::sin(t) / d - eps, (std::sin(t) - d * std::cos(t)) / (d * d)};
+  };
+  return increasingRoot(f, theta0, kHalfPi, std::max(theta0, idealHalfAngle(eps)));
 }
 
 double PouchMotor::force(double p_a_pa, double eps) const {
-  if (p_a_pa <= 0.0 || eps >= maxContraction()) return 0.0;
-  // Notes 4.1: F = P w L0 cos(theta)/theta (virtual work of V(theta)); the ideal law is unbounded at theta -> 0,
-  // the real pouch is not (seal width, tape, round tube), hence theta >= theta_min.
-  const double t = std::max(thetaFromContraction(eps), theta_min_rad_);
-  return p_a_pa * width_m_ * length_m_ * std::cos(t) / t;
+  if (p_a_pa <= 0.0) return 0.0;
+  const double t = halfAngle(p_a_pa, std::max(0.0, eps));
+  if (t >= kHalfPi) return 0.0;
+  return p_a_pa * width_m_ * length_m_ * std::cos(t) / (t - filmCompliance(p_a_pa));
 }
 
 double PouchMotor::blockedForce(double p_a_pa) const { return force(p_a_pa, 0.0); }
@@ -60,7 +102,7 @@ SteeringActuators::SteeringActuators(const RobotDescription& d)
     : radius_m_(d.body_radius_m),
       actuator_radius_m_(d.actuator_radius_m),
       directions_{},
-      pouch_(pouchWidth(d), d.pouch_length_m, d.pouch_theta_min_rad),
+      pouch_(pouchWidth(d), d.pouch_length_m, d.actuator_wall_thickness_m, d.actuator_film_modulus_pa),
       bending_(d) {
   for (std::size_t i = 0; i < 3; ++i) {
     directions_[i] = Eigen::Vector2d(std::cos(d.actuator_angles_rad[i]), std::sin(d.actuator_angles_rad[i]));
@@ -70,61 +112,93 @@ SteeringActuators::SteeringActuators(const RobotDescription& d)
 // Taut-line geometry of notes 4.3: the wall opposite the bend direction, at -R u_phi, keeps its length; an actuator
 // whose centre lies a distance R + (R + r_a) cos(psi_i - phi) from that line on the concave side shortens by that
 // distance times the curvature. (Lever 2R + r_a for the actuator facing the bend, not the cruder 2R.)
-double SteeringActuators::contraction(int i, const Eigen::Vector2d& kappa_vec) const {
-  const double eps = kappa_vec.norm() * radius_m_ +
-                     (radius_m_ + actuator_radius_m_) * kappa_vec.dot(directions_[static_cast<std::size_t>(i)]);
-  return std::max(0.0, eps);
+double SteeringActuators::bendContraction(int i, const Eigen::Vector2d& kappa_vec) const {
+  return kappa_vec.norm() * radius_m_ +
+         (radius_m_ + actuator_radius_m_) * kappa_vec.dot(directions_[static_cast<std::size_t>(i)]);
 }
 
 double SteeringActuators::maxCurvature() const {
-  return PouchMotor::maxContraction() / (2.0 * radius_m_ + actuator_radius_m_);
+  return PouchMotor::idealMaxContraction() / (2.0 * radius_m_ + actuator_radius_m_);
 }
 
-// Which law and why (notes 4.3 / 4.6 list alternatives):
-// * Torque law of notes 4.6, not the rest-angle law: the moment follows from the pouch force at the strain the
+double SteeringActuators::wallPretension(double p_body_pa, double tail_tension_n) const {
+  return std::max(0.0, bending_.pressureTension(p_body_pa) - std::max(0.0, tail_tension_n));
+}
+
+// The law, and why:
+// * Torque law of notes 4.6, not the rest-angle law: the moment follows from the pouch forces at the strains the
 //   current curvature imposes, so external loads and gravity simply add and kinking past collapse emerges.
-// * Moments about the centreline: tension F_i at lever (R + r_a) along u_i. The actuators' tension is reacted by
-//   axial compression of the body, which lowers the wall tension from p A to p A - sum F_i; the body's bending
-//   capacity (M_w = N R / 2, M_c = N R, Comer & Levy) scales with that tension. We add that capacity loss here as
-//   [M_body(kappa, p) - M_body(kappa, p - sum F_i / A)] along kappa_hat, so the caller's
-//   actuator moment - M_body(kappa, p) kappa_hat equals the exact balance with the reduced tension. At collapse this
-//   is identical to the taut-line balance of notes 4.3, F (2R + r_a) = pi p R^3, which is why the two references
-//   of the notes 4.6 caveat agree; in the linear regime it correctly uses the centroidal lever.
-// * Differential decomposition of notes 4.3: only p_i - min_j p_j drives bending; the common mode only compresses
-//   the body (axialForce). Equal pressures thus give exactly zero moment at every curvature. This neglects the
-//   co-contraction stiffening, which the paper's controller avoids by keeping one actuator near zero pressure.
-Eigen::Vector2d SteeringActuators::moment(const Eigen::Vector2d& kappa_vec, const std::array<double, 3>& p_act_pa,
-                                          double p_body_pa) const {
-  const double p_min = std::min({p_act_pa[0], p_act_pa[1], p_act_pa[2]});
-  Eigen::Vector2d m = Eigen::Vector2d::Zero();
-  double tension_n = 0.0;
-  for (int i = 0; i < 3; ++i) {
-    const std::size_t k = static_cast<std::size_t>(i);
-    const double f = pouch_.force(p_act_pa[k] - p_min, contraction(i, kappa_vec));
-    m += (radius_m_ + actuator_radius_m_) * f * directions_[k];
-    tension_n += f;
+// * The wall's axial balance. The pressure end-load p pi R^2 is carried by the wall's axial tension, by the inverted
+//   tail inside (tension T) and by the actuators' pull (which compresses the body): N_w = p pi R^2 - T - sum F_i.
+//   A membrane carries no compression, so N_w >= 0: where the pouches' pull at the imposed strains would exceed the
+//   pre-tension N_0 = p pi R^2 - T, the section shortens axially by wrinkling (eps_ax, common to all three) until
+//   sum F_i(kappa d_i + eps_ax) = N_0. This bounds the moment a held, straight section sees to N_0 (R + r_a) and
+//   leaves free-space curvature alone (there the pouch forces at balance, ~10 N, are below N_0). Common mode counts:
+//   equal pressures pull too, shortening the body, and stiffen a bent section (the convex-side pouches, less
+//   contracted, pull harder), which is the co-contraction the paper's controller avoids by keeping one actuator
+//   near zero.
+// * Moments about the centreline: tension F_i at lever (R + r_a) along u_i, against the body's law at the wall
+//   tension N_w (BendingLaw: M_w = N_w R / 2, M_c = N_w R, Comer & Levy). At collapse this is the taut-line balance
+//   of notes 4.3, F (2R + r_a) = (p pi R^2 - T) R, so the two moment references of notes 4.6 agree.
+SectionLoad SteeringActuators::section(const Eigen::Vector2d& kappa_vec, const std::array<double, 3>& p_act_pa,
+                                       double p_body_pa, double tail_tension_n) const {
+  const double n0 = wallPretension(p_body_pa, tail_tension_n);
+  std::array<double, 3> bend{};
+  for (int i = 0; i < 3; ++i) bend[static_cast<std::size_t>(i)] = bendContraction(i, kappa_vec);
+  const auto pull = [&](double eps_ax) {
+    double f = 0.0;
+    for (std::size_t i = 0; i < 3; ++i) f += pouch_.force(p_act_pa[i], bend[i] + eps_ax);
+    return f;
+  };
+  double eps_ax = 0.0;
+  if (pull(0.0) > n0) {
+    // g(e) = pull(e) - N_0 decreases from > 0 to -N_0 <= 0 at e_hi, where every pouch is at its maximum contraction.
+    double lo = 0.0;
+    double hi = 0.0;
+    for (std::size_t i = 0; i < 3; ++i) hi = std::max(hi, pouch_.maxContraction(p_act_pa[i]) - bend[i]);
+    double g_lo = pull(lo) - n0;
+    double g_hi = -n0;
+    const double tolerance = 1e-10 * (n0 + 1.0);
+    int side = 0;
+    for (int it = 0; it < kAxialIterations && hi - lo > 1e-14; ++it) {
+      const double e = (g_hi == g_lo) ? 0.5 * (lo + hi) : lo + g_lo * (hi - lo) / (g_lo - g_hi);
+      const double g = pull(e) - n0;
+      if (std::abs(g) <= tolerance) {
+        lo = e;
+        break;
+      }
+      // Illinois: halve the retained end's value when the same end is kept twice, so the bracket shrinks from both.
+      if (g > 0.0) {
+        lo = e;
+        g_lo = g;
+        if (side == 1) g_hi *= 0.5;
+        side = 1;
+      } else {
+        hi = e;
+        g_hi = g;
+        if (side == -1) g_lo *= 0.5;
+        side = -1;
+      }
+    }
+    eps_ax = lo;  // pull(lo) >= N_0 - tolerance: the wall is (just) taut
   }
+  SectionLoad s;
+  s.axial_contraction = eps_ax;
+  for (std::size_t i = 0; i < 3; ++i) {
+    const double f = pouch_.force(p_act_pa[i], bend[i] + eps_ax);
+    s.actuator_moment_nm += (radius_m_ + actuator_radius_m_) * f * directions_[i];
+    s.actuator_tension_n += f;
+  }
+  s.wall_tension_n = std::max(0.0, n0 - s.actuator_tension_n);
+  s.net_moment_nm = s.actuator_moment_nm;
   const double kappa = kappa_vec.norm();
-  if (kappa > 0.0 && tension_n > 0.0) {
-    const double area = std::numbers::pi * radius_m_ * radius_m_;
-    const double loss = bending_.moment(kappa, p_body_pa) - bending_.moment(kappa, p_body_pa - tension_n / area);
-    m += loss * (kappa_vec / kappa);
-  }
-  return m;
+  if (kappa > 0.0) s.net_moment_nm -= bending_.momentAtWallTension(kappa, s.wall_tension_n) * (kappa_vec / kappa);
+  return s;
 }
 
 Eigen::Vector2d SteeringActuators::netMoment(const Eigen::Vector2d& kappa_vec, const std::array<double, 3>& p_act_pa,
-                                             double p_body_pa) const {
-  Eigen::Vector2d m = moment(kappa_vec, p_act_pa, p_body_pa);
-  const double kappa = kappa_vec.norm();
-  if (kappa > 0.0) m -= bending_.moment(kappa, p_body_pa) * (kappa_vec / kappa);
-  return m;
-}
-
-double SteeringActuators::axialForce(const Eigen::Vector2d& kappa_vec, const std::array<double, 3>& p_act_pa) const {
-  double f = 0.0;
-  for (int i = 0; i < 3; ++i) f += pouch_.force(p_act_pa[static_cast<std::size_t>(i)], contraction(i, kappa_vec));
-  return f;
+                                             double p_body_pa, double tail_tension_n) const {
+  return section(kappa_vec, p_act_pa, p_body_pa, tail_tension_n).net_moment_nm;
 }
 
 }  // namespace vine::model

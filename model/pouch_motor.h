@@ -1,5 +1,6 @@
-// Pouch-motor actuator laws (notes 4.1, Niiyama et al. 2015) and the three body-length series pouch motors
-// acting on one bent piece of body (notes 4.3 / 4.6).
+// Pouch-motor actuator law (notes 4.1, Niiyama et al. 2015, with the film's stretch) and the three body-length
+// series pouch motors acting on one bent section of body (notes 4.3 / 4.6), including the wall's axial force
+// balance: a section carries no more actuator pull than the wall's axial pre-tension p pi R^2 - T_tail.
 // Units: contraction eps [-] (shortening / flat length), theta [rad] pouch half-angle, pressures [Pa] gauge,
 // forces [N], moments [N m], curvature [1/m]. Value types, no ownership.
 // Frames: cross-section plane is (y, z) of the link; actuator i sits at (cos psi_i, sin psi_i).
@@ -16,48 +17,65 @@
 
 namespace vine::model {
 
-// One pouch (or a series of identical pouches: all carry the same tension and their strains add).
+// One pouch of flat length L0 and width w whose two faces inflate to circular arcs of half-angle theta (or a
+// series of identical pouches: all carry the same tension and their strains add). The faces are a film of
+// thickness t and modulus E that stretches under its membrane tension, which is what bounds the force at small
+// contraction (see pouch_motor.cpp):
+//   eps(theta) = 1 - sin(theta) / (theta - a),   F(theta) = p w L0 cos(theta) / (theta - a),   a = p L0 / (2 E t).
+// For a -> 0 (an inextensible film) this is Niiyama's ideal law eps = 1 - sin(theta)/theta, F = p w L0 cos/theta.
 class PouchMotor {
  public:
-  // width_m: lay-flat width w; length_m: flat pouch length L0 (seal spacing); theta_min_rad: force cap angle.
-  PouchMotor(double width_m, double length_m, double theta_min_rad);
+  PouchMotor(double width_m, double length_m, double film_thickness_m, double film_modulus_pa);
 
-  static double contraction(double theta_rad);            // eps = 1 - sin(theta)/theta, theta in [0, pi/2]
-  static double thetaFromContraction(double eps);          // inverse on [0, eps_max]; clamps outside
-  static double maxContraction();                          // 1 - 2/pi (theta = pi/2)
-  // Tension [N] at actuator gauge pressure p_a >= 0 and contraction eps: p_a w L0 cos(theta)/theta with theta
-  // raised to theta_min (the finite blocked force); 0 at and beyond eps_max; eps < 0 is treated as 0.
+  static double idealContraction(double theta_rad);       // 1 - sin(theta)/theta, theta in [0, pi/2]
+  static double idealHalfAngle(double eps);                // inverse of idealContraction on [0, 1 - 2/pi]
+  static double idealMaxContraction();                     // 1 - 2/pi (theta = pi/2)
+  // Film compliance a = p L0 / (2 E t) [rad] at gauge pressure p_a: the film strain at half-angle theta is
+  // a / (theta - a).
+  double filmCompliance(double p_a_pa) const;
+  // Half-angle [rad] at which the inflated pouch has contraction eps (eps <= 0: the flat-length angle theta_0,
+  // where sin(theta_0) = theta_0 - a; beyond the maximum: pi/2).
+  double halfAngle(double p_a_pa, double eps) const;
+  double maxContraction(double p_a_pa) const;              // eps at theta = pi/2: 1 - 1 / (pi/2 - a)
+  // Tension [N] at gauge pressure p_a >= 0 and contraction eps (eps < 0 is treated as 0, the flat length);
+  // 0 at and beyond the maximum contraction and for p_a <= 0.
   double force(double p_a_pa, double eps) const;
-  double blockedForce(double p_a_pa) const;                // force at eps = 0 (the cap)
+  double blockedForce(double p_a_pa) const;                // force at eps = 0
 
  private:
   double width_m_;
   double length_m_;
-  double theta_min_rad_;
+  double film_rigidity_npm_;  // E t [N/m]
+};
+
+// What one section of body carries at a given curvature (SteeringActuators::section).
+struct SectionLoad {
+  Eigen::Vector2d actuator_moment_nm = Eigen::Vector2d::Zero();  // sum F_i (R + r_a) u_i, toward-vector [N m]
+  double actuator_tension_n = 0.0;   // sum F_i [N], common mode included
+  double axial_contraction = 0.0;    // eps_ax >= 0: the section's axial shortening by wrinkling [-]
+  double wall_tension_n = 0.0;       // N_w = p pi R^2 - T_tail - sum F_i >= 0 [N], what sets the body's moment law
+  Eigen::Vector2d net_moment_nm = Eigen::Vector2d::Zero();       // actuators - body resistance [N m]
 };
 
 class SteeringActuators {
  public:
   explicit SteeringActuators(const RobotDescription& d);
 
-  // Moment [N m] the actuators apply to the body about its centreline, as a toward-vector in (y, z), at body
-  // curvature kappa_vec [1/m] (toward-vector), actuator pressures p_act_pa, body pressure p_body_pa.
-  // Law (see pouch_motor.cpp): torque law of notes 4.6 driven by differential pressures p_i - min_j p_j,
-  // strains from the taut-line geometry of notes 4.3, and including the loss of body bending capacity due to the
-  // actuators' axial compression, so that  moment() - BendingLaw::moment(|kappa|, p_body) kappa_hat  is the net
-  // joint moment. Equal pressures give exactly zero.
-  Eigen::Vector2d moment(const Eigen::Vector2d& kappa_vec, const std::array<double, 3>& p_act_pa,
-                         double p_body_pa) const;
+  // The section at curvature kappa_vec [1/m] (toward-vector), actuator gauge pressures p_act_pa, body gauge
+  // pressure p_body_pa and tail tension tail_tension_n [N] (the inverted tail inside, which the wall's
+  // pre-tension also carries). Law in pouch_motor.cpp.
+  SectionLoad section(const Eigen::Vector2d& kappa_vec, const std::array<double, 3>& p_act_pa, double p_body_pa,
+                      double tail_tension_n) const;
   // Net bending moment [N m] on the body (actuators minus body resistance), toward-vector. Zero at equilibrium.
   Eigen::Vector2d netMoment(const Eigen::Vector2d& kappa_vec, const std::array<double, 3>& p_act_pa,
-                            double p_body_pa) const;
-  // Total axial compressive force [N] of all three actuators (full pressures, common mode included): compare with
-  // p_body * pi R^2 (axial wrinkling) and the buckling load.
-  double axialForce(const Eigen::Vector2d& kappa_vec, const std::array<double, 3>& p_act_pa) const;
-  // Contraction of actuator i at curvature kappa_vec: max(0, kappa [R + (R + r_a) cos(psi_i - phi)]).
-  double contraction(int i, const Eigen::Vector2d& kappa_vec) const;
-  // Geometric upper bound of curvature toward one actuator: eps_max / (2R + r_a) [1/m].
+                            double p_body_pa, double tail_tension_n) const;
+  // Geometric contraction of actuator i at curvature kappa_vec before axial wrinkling:
+  // kappa [R + (R + r_a) cos(psi_i - phi)] (negative on the convex side).
+  double bendContraction(int i, const Eigen::Vector2d& kappa_vec) const;
+  // Geometric upper bound of curvature toward one actuator: eps_max / (2R + r_a) [1/m] (ideal film).
   double maxCurvature() const;
+  // The wall's axial pre-tension with no actuator pull: max(0, p pi R^2 - T_tail) [N].
+  double wallPretension(double p_body_pa, double tail_tension_n) const;
   const PouchMotor& pouch() const { return pouch_; }
   const BendingLaw& bendingLaw() const { return bending_; }
 

@@ -27,7 +27,6 @@ constexpr double kTapeMassPerLengthKgpm = 3.0 * 0.012 * 0.100;
 RobotDescription common() {
   RobotDescription d;
   d.actuator_angles_rad = {0.0, 2.0 * std::numbers::pi / 3.0, 4.0 * std::numbers::pi / 3.0};
-  d.pouch_theta_min_rad = 0.3;  // notes 4.1 practical cap
   d.tape_mass_per_length_kgpm = kTapeMassPerLengthKgpm;
   d.link_length_m = 0.025;
   return d;
@@ -45,6 +44,8 @@ RobotDescription competitionRobot() {
   d.body_length_max_m = 10.0;         // Table 2
   d.actuator_radius_m = 0.025 / 2.0;  // Table 2: actuator tube diameter 2.5 cm
   d.actuator_wall_areal_density_kgpm2 = d.wall_areal_density_kgpm2;  // assumed same LDPE tubing
+  d.actuator_wall_thickness_m = d.wall_thickness_m;
+  d.actuator_film_modulus_pa = d.wall_material.youngs_modulus_pa;
   d.pouch_length_m = 0.03;            // not in the paper; notes 4.1 start value
   d.pressure_max_pa = 14e3;           // Table 2
   d.steering_pressure_max_pa = 14e3;  // Table 2 and text
@@ -65,6 +66,8 @@ RobotDescription archaeologyRobot() {
   d.actuator_radius_m = 0.037 / 2.0;  // Table 2: 3.7 cm
   // The paper does not say what the actuator tubes are made of; notes 1 assume the body fabric.
   d.actuator_wall_areal_density_kgpm2 = d.wall_areal_density_kgpm2;
+  d.actuator_wall_thickness_m = d.wall_thickness_m;
+  d.actuator_film_modulus_pa = d.wall_material.youngs_modulus_pa;
   d.pouch_length_m = 0.05;
   d.pressure_max_pa = 21e3;           // Table 2
   d.steering_pressure_max_pa = 21e3;  // Table 2 and text
@@ -90,8 +93,13 @@ std::string validate(const RobotDescription& d) {
     return "actuator_radius_m must be in (0, body_radius_m)";
   if (!(d.actuator_wall_areal_density_kgpm2 >= 0.0)) return "actuator_wall_areal_density_kgpm2 must be >= 0";
   if (!(d.pouch_length_m > 0.0)) return "pouch_length_m must be > 0";
-  if (!(d.pouch_theta_min_rad > 0.0) || !(d.pouch_theta_min_rad < std::numbers::pi / 2.0))
-    return "pouch_theta_min_rad must be in (0, pi/2)";
+  if (!(d.actuator_wall_thickness_m > 0.0)) return "actuator_wall_thickness_m must be > 0";
+  if (!(d.actuator_film_modulus_pa > 0.0)) return "actuator_film_modulus_pa must be > 0";
+  // The pouch film's compliance a = p L0 / (2 E t) at the steering limit must leave room to shorten
+  // (model/pouch_motor.h: no contraction at all once a >= pi/2 - 1).
+  if (!(d.steering_pressure_max_pa * d.pouch_length_m /
+            (2.0 * d.actuator_film_modulus_pa * d.actuator_wall_thickness_m) < std::numbers::pi / 2.0 - 1.0))
+    return "the pouch film is too compliant for the steering pressure (p L0 / (2 E t) must be < pi/2 - 1)";
   if (!(d.pressure_max_pa > 0.0)) return "pressure_max_pa must be > 0";
   if (!(d.steering_pressure_max_pa > 0.0)) return "steering_pressure_max_pa must be > 0";
   if (!(d.tape_mass_per_length_kgpm >= 0.0)) return "tape_mass_per_length_kgpm must be >= 0";

@@ -2,7 +2,7 @@
 // discretisation defaults), and the two presets of Coad et al., IEEE RAM 2019 (Table 2 and text).
 // Units: SI throughout, unit in every field's name suffix. Plain value type, no ownership.
 // Invariants (checked by validate()): all lengths/densities/moduli > 0, actuator radius < body radius,
-// pressures > 0, 0 < pouch_theta_min_rad < pi/2.
+// pressures > 0, the pouch film's compliance at the steering pressure limit below pi/2 - 1 (the pouch can shorten).
 #pragma once
 
 #include <array>
@@ -44,7 +44,8 @@ struct RobotDescription {
   double actuator_wall_areal_density_kgpm2 = 0.0;  // actuator tube sheet (assumed the body material)
   std::array<double, 3> actuator_angles_rad{};     // psi_i in the cross-section (y, z) plane
   double pouch_length_m = 0.0;                // L0, heat-seal spacing (not in the paper; 3-5 cm per notes 4.1)
-  double pouch_theta_min_rad = 0.0;           // small-theta force cap of notes 4.1 (seal width / tape compliance)
+  double actuator_wall_thickness_m = 0.0;     // pouch film thickness t_a (its stretch bounds the blocked force)
+  double actuator_film_modulus_pa = 0.0;      // pouch film in-plane modulus E_a
   double pressure_max_pa = 0.0;               // max growth (body) gauge pressure
   double steering_pressure_max_pa = 0.0;      // max actuator gauge pressure
   double tape_mass_per_length_kgpm = 0.0;     // all three double-sided tape strips, per metre of ONE body layer

@@ -130,6 +130,8 @@ std::optional<RobotConfig> compileRobot(const Node& root, const std::string& sou
 
   bool explicit_wall_areal = false;
   bool explicit_act_areal = false;
+  bool explicit_act_film_t = false;
+  bool explicit_act_film_e = false;
   bool explicit_torsion = false;
   if (const Node* n = r.node("body")) {
     MapReader m(*n, diags, "robot body");
@@ -165,9 +167,12 @@ std::optional<RobotConfig> compileRobot(const Node& root, const std::string& sou
       b.actuator_angles_rad = {(*angles)[0], (*angles)[1], (*angles)[2]};
     }
     readIf(m.quantity("pouch_length", dim::length(), Need::Optional, Range::positive()), b.pouch_length_m);
-    readIf(m.quantity("pouch_theta_min", dim::angle(), Need::Optional,
-                      Range{0.0, std::numbers::pi / 2.0, true, true}),
-           b.pouch_theta_min_rad);
+    const std::optional<double> film_t = m.quantity("wall_thickness", dim::length(), Need::Optional, Range::positive());
+    explicit_act_film_t = film_t.has_value();
+    readIf(film_t, b.actuator_wall_thickness_m);
+    const std::optional<double> film_e = m.quantity("youngs_modulus", dim::pressure(), Need::Optional, Range::positive());
+    explicit_act_film_e = film_e.has_value();
+    readIf(film_e, b.actuator_film_modulus_pa);
     m.finish();
   }
   if (const Node* n = r.node("tip_cap")) {
@@ -200,6 +205,8 @@ std::optional<RobotConfig> compileRobot(const Node& root, const std::string& sou
   // the torsion spring GJ / l of the wall (model/robot_description.cpp).
   if (!explicit_wall_areal) b.wall_areal_density_kgpm2 = b.wall_material.density_kgpm3 * b.wall_thickness_m;
   if (!explicit_act_areal) b.actuator_wall_areal_density_kgpm2 = b.wall_areal_density_kgpm2;
+  if (!explicit_act_film_t) b.actuator_wall_thickness_m = b.wall_thickness_m;
+  if (!explicit_act_film_e) b.actuator_film_modulus_pa = b.wall_material.youngs_modulus_pa;
   if (!explicit_torsion) b.torsional_rigidity_nm2_per_rad = model::wallTorsionalRigidity(b);
 
   // Controller: the knob, slider and joystick scales of the presets are tied

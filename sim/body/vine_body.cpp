@@ -70,7 +70,8 @@ double VineBody::thrustLimit() const {
 
 Eigen::Vector3d VineBody::netJointMoment(const Eigen::Vector3d& rotation, const BodyInputs& in) const {
   const Eigen::Vector2d m =
-      actuators_.netMoment(curvatureOf(rotation, link_length_m_), in.actuator_pressure_pa, in.body_pressure_pa);
+      actuators_.netMoment(curvatureOf(rotation, link_length_m_), in.actuator_pressure_pa, in.body_pressure_pa,
+                           in.tail_tension_n);
   return torqueOf(-twist_stiffness_nm_ * rotation.x(), m);
 }
 
@@ -95,7 +96,7 @@ void VineBody::prepare(const BodyInputs& inputs, double h_s) {
     if (a_frozen && chain_.frozen(j)) continue;
     const Eigen::Vector3d rot = chain_.jointRotation(j);
     const Eigen::Vector2d kappa = curvatureOf(rot, link_length_m_);
-    const Eigen::Vector2d m = actuators_.netMoment(kappa, pa, inputs.body_pressure_pa);
+    const Eigen::Vector2d m = actuators_.netMoment(kappa, pa, inputs.body_pressure_pa, inputs.tail_tension_n);
     double& tangent = tangent_[static_cast<std::size_t>(j)];
     if (!steering) {
       tangent = body_tangent;
@@ -109,7 +110,8 @@ void VineBody::prepare(const BodyInputs& inputs, double h_s) {
         for (double sign : {1.0, -1.0}) {
           Eigen::Vector2d k2 = kappa;
           k2[axis] += sign * d;
-          col2 = std::max(col2, (actuators_.netMoment(k2, pa, inputs.body_pressure_pa) - m).squaredNorm());
+          col2 = std::max(col2, (actuators_.netMoment(k2, pa, inputs.body_pressure_pa, inputs.tail_tension_n) - m)
+                                        .squaredNorm());
         }
         frob2 += col2;
       }
