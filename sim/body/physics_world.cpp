@@ -26,7 +26,9 @@ void PhysicsWorld::createWorld() {
   info.m_numIterations = settings_.solver_iterations;
   info.m_erp = settings_.contact_erp;
   info.m_splitImpulse = 1;
+  info.m_solverMode |= SOLVER_USE_2_FRICTION_DIRECTIONS;  // static friction in every direction (warm_start_solver.h)
   if (filter_ != nullptr) broadphase_->getOverlappingPairCache()->setOverlapFilterCallback(filter_);
+  solver_->setContactModifier(modifier_);
   for (EnvironmentObject& e : environment_) {
     if (e.dynamic) {
       world_->addRigidBody(static_cast<btRigidBody*>(e.object.get()));
@@ -112,6 +114,11 @@ bool PhysicsWorld::isEnvironmentDynamic(const btCollisionObject* o) const {
     if (b == o) return true;
   }
   return false;
+}
+
+void PhysicsWorld::setContactModifier(ContactModifier* modifier) {
+  modifier_ = modifier;
+  solver_->setContactModifier(modifier_);
 }
 
 void PhysicsWorld::setOverlapFilter(btOverlapFilterCallback* filter) {

@@ -60,6 +60,8 @@ class PhysicsWorld {
   btDispatcher& dispatcher() { return *dispatcher_; }
   // Filter that the vine installs to drop pairs of links close along the chain (neighbours overlap by design).
   void setOverlapFilter(btOverlapFilterCallback* filter);
+  // Hook that adjusts contact points before each solve (warm_start_solver.h); not owned, nullptr: none.
+  void setContactModifier(ContactModifier* modifier);
 
   void step(double h_s);
   // Drops all broadphase pairs, contact manifolds and solver caches and re-adds every collision object in
@@ -81,6 +83,7 @@ class PhysicsWorld {
   std::vector<EnvironmentObject> environment_;
   std::vector<btRigidBody*> dynamic_view_;
   btOverlapFilterCallback* filter_ = nullptr;  // not owned
+  ContactModifier* modifier_ = nullptr;        // not owned
   std::unique_ptr<btDefaultCollisionConfiguration> config_;
   std::unique_ptr<btCollisionDispatcher> dispatcher_;
   std::unique_ptr<btDbvtBroadphase> broadphase_;

@@ -13,6 +13,12 @@ namespace {
 // Marks vine pieces (btCollisionObject user index 2); the user index holds the piece index.
 constexpr int kVineTag = 0x56494e45;
 
+// The capless tip's friction along its axis, as a fraction of the Coulomb value: none in principle (eversion lays
+// wall down without sliding), but not exactly 0: Bullet scales each friction direction by the anisotropy and then
+// normalises the second direction built from the first, which is NaN for a first direction of zero length (a tip
+// sliding exactly along its axis). 1e-3 leaves mu N / 1000 along the axis.
+constexpr double kTipAxialFrictionScale = 1e-3;
+
 btVector3 toBt(const std::array<double, 3>& a) { return btVector3(a[0], a[1], a[2]); }
 std::array<double, 3> fromBt(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
 
@@ -54,6 +60,7 @@ RigidChain::RigidChain(PhysicsWorld& world, const ChainGeometry& geometry)
   // reaches back up to one more l inside the last link, hence the +2.
   filter_.skip = static_cast<int>(std::ceil(2.0 * geometry.radius_m / geometry.link_length_m)) + 2;
   world_.setOverlapFilter(&filter_);
+  world_.setContactModifier(this);
   const Eigen::Quaterniond& q = geometry.base_orientation;
   const Eigen::Vector3d& p = geometry.base_position_m;
   btRigidBody::btRigidBodyConstructionInfo ci(0.0, nullptr, nullptr, btVector3(0, 0, 0));
@@ -64,6 +71,7 @@ RigidChain::RigidChain(PhysicsWorld& world, const ChainGeometry& geometry)
 RigidChain::~RigidChain() {
   clear();
   world_.setOverlapFilter(nullptr);
+  world_.setContactModifier(nullptr);
 }
 
 double RigidChain::massOf(bool tip) const { return tip ? geometry_.tip_mass_kg : geometry_.link_mass_kg; }
@@ -94,7 +102,7 @@ std::unique_ptr<btRigidBody> RigidChain::makePiece(const BodyKinematics& k, bool
     // tip gets no Coulomb friction along its axis (a tip squeezed in a hole would otherwise be held by mu x the
     // squeeze force, which the real everting tip does not feel); lateral friction stays. Bullet keeps one
     // anisotropy vector per object, so the tip's rolling resistance (tiny: the tip body is light) is isotropic.
-    body->setAnisotropicFriction(btVector3(0, 1, 1), btCollisionObject::CF_ANISOTROPIC_FRICTION);
+    body->setAnisotropicFriction(btVector3(kTipAxialFrictionScale, 1, 1), btCollisionObject::CF_ANISOTROPIC_FRICTION);
   } else if (!tip) {
     // Rolling resistance only about the tube's own axis (a link rolling sideways); rolling about the transverse
     // axes would fight the bending joints.
@@ -120,38 +128,72 @@ void RigidChain::applyContactCompliance(btRigidBody& body, bool tip) const {
 }
 
 void RigidChain::setBodyPressure(double pressure_pa) {
-  // The plant's pressure moves a little every step; refreshing every piece and
-  // contact point each time would cost O(links) per step for changes far below
-  // what the squeeze law resolves. Refresh when it has moved by 0.5 % (or
-  // 5 Pa near zero), or goes to or from zero.
+  // The pieces' own stiffness only seeds the contact points Bullet creates (btManifoldResult combines the two
+  // objects' values then); it is refreshed when the pressure has moved by 0.5 % (or 5 Pa near zero), or goes to or
+  // from zero. The points' values are set every step below.
   const double band = std::max(5.0, 0.005 * std::abs(contact_pressure_pa_));
   const bool crosses_zero = (pressure_pa > 0.0) != (contact_pressure_pa_ > 0.0);
-  if (!crosses_zero && std::abs(pressure_pa - contact_pressure_pa_) <= band) return;
-  contact_pressure_pa_ = pressure_pa;
-  for (std::size_t i = 0; i < pieces_.size(); ++i) {
-    btRigidBody& b = *pieces_[i].body;
-    if (contactStiffness() > 0.0) {
-      applyContactCompliance(b, i + 1 == pieces_.size());
-    } else {
-      b.setCollisionFlags(b.getCollisionFlags() & ~btCollisionObject::CF_HAS_CONTACT_STIFFNESS_DAMPING);
+  if (crosses_zero || std::abs(pressure_pa - contact_pressure_pa_) > band) {
+    contact_pressure_pa_ = pressure_pa;
+    for (std::size_t i = 0; i < pieces_.size(); ++i) {
+      btRigidBody& b = *pieces_[i].body;
+      if (contactStiffness() > 0.0) {
+        applyContactCompliance(b, i + 1 == pieces_.size());
+      } else {
+        b.setCollisionFlags(b.getCollisionFlags() & ~btCollisionObject::CF_HAS_CONTACT_STIFFNESS_DAMPING);
+      }
     }
   }
-  // Bullet combines the two objects' stiffness and damping into each contact point when the point is created
-  // (btManifoldResult: springs in series, dampers in parallel) and keeps them while the point persists; points
-  // already touching a vine piece get the new values the same way.
-  btDispatcher& d = *world_.world().getDispatcher();
-  for (int m = 0; m < d.getNumManifolds(); ++m) {
-    btPersistentManifold* pm = d.getManifoldByIndexInternal(m);
-    const btCollisionObject* a = pm->getBody0();
-    const btCollisionObject* b = pm->getBody1();
-    if (a->getUserIndex2() != kVineTag && b->getUserIndex2() != kVineTag) continue;
-    const bool soft = ((a->getCollisionFlags() | b->getCollisionFlags()) &
-                       btCollisionObject::CF_HAS_CONTACT_STIFFNESS_DAMPING) != 0;
+}
+
+// Which contacts squeeze: a piece pressed from (roughly) opposite sides, in a hole or a gap, deforms as the
+// constant-perimeter section of model/squeeze.h, whose linear law is the pieces' stiffness. A piece touched from one
+// side only (resting on a floor, leaning on a wall) indents as a one-sided membrane contact, F = P l w(delta) with
+// contact width w = 2 sqrt(2 R delta - delta^2) (notes 3.5), whose secant grows without bound at small depth: it is
+// effectively rigid, and such points get Bullet's rigid contact. Keeping the linear spring there gave a 1 g link on a
+// floor a 4 ms natural period, and at steps of 2-5 ms a body steered on the floor slid 1.8x as far as at 1 ms
+// (its normal impulse, and so its friction, fell short), against 1.0x with rigid one-sided contacts (measured).
+// Opposite sides: two contact normals of the piece more than 120 degrees apart.
+void RigidChain::beforeSolve(btPersistentManifold** manifolds, int count) {
+  if (contact_pressure_pa_ <= 0.0) return;
+  constexpr double kOppositeCos = -0.5;
+  const auto vineOf = [](const btPersistentManifold* pm) -> const btCollisionObject* {
+    if (pm->getBody0()->getUserIndex2() == kVineTag) return pm->getBody0();
+    if (pm->getBody1()->getUserIndex2() == kVineTag) return pm->getBody1();
+    return nullptr;
+  };
+  // Pass 1: per piece, the normals (toward the piece) of its contacts with anything that is not the vine.
+  squeezed_.assign(pieces_.size(), 0);
+  first_normal_.assign(pieces_.size(), btVector3(0, 0, 0));
+  for (int m = 0; m < count; ++m) {
+    const btPersistentManifold* pm = manifolds[m];
+    const btCollisionObject* vine = vineOf(pm);
+    if (vine == nullptr || pm->getBody0()->getUserIndex2() == pm->getBody1()->getUserIndex2()) continue;
+    const std::size_t i = static_cast<std::size_t>(vine->getUserIndex());
+    if (i >= pieces_.size()) continue;
+    const double sign = vine == pm->getBody0() ? 1.0 : -1.0;  // m_normalWorldOnB points from body 1 to body 0
+    for (int c = 0; c < pm->getNumContacts(); ++c) {
+      const btVector3 n = sign * pm->getContactPoint(c).m_normalWorldOnB;
+      if (first_normal_[i].isZero()) {
+        first_normal_[i] = n;
+      } else if (n.dot(first_normal_[i]) < kOppositeCos) {
+        squeezed_[i] = 1;
+      }
+    }
+  }
+  // Pass 2: squeezed pieces' points get the squeeze law's spring (the piece's seeded values), the others are rigid.
+  for (int m = 0; m < count; ++m) {
+    btPersistentManifold* pm = manifolds[m];
+    const btCollisionObject* vine = vineOf(pm);
+    if (vine == nullptr) continue;
+    const std::size_t i = static_cast<std::size_t>(vine->getUserIndex());
+    const bool soft = i < pieces_.size() && squeezed_[i] != 0 &&
+                      (vine->getCollisionFlags() & btCollisionObject::CF_HAS_CONTACT_STIFFNESS_DAMPING) != 0;
     for (int c = 0; c < pm->getNumContacts(); ++c) {
       btManifoldPoint& cp = pm->getContactPoint(c);
       if (soft) {
-        cp.m_combinedContactStiffness1 = btManifoldResult::calculateCombinedContactStiffness(a, b);
-        cp.m_combinedContactDamping1 = btManifoldResult::calculateCombinedContactDamping(a, b);
+        cp.m_combinedContactStiffness1 = vine->getContactStiffness();
+        cp.m_combinedContactDamping1 = vine->getContactDamping();
         cp.m_contactPointFlags |= BT_CONTACT_FLAG_CONTACT_STIFFNESS_DAMPING;
       } else {
         cp.m_contactPointFlags &= ~BT_CONTACT_FLAG_CONTACT_STIFFNESS_DAMPING;

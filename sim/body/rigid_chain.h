@@ -22,9 +22,10 @@
 // cap's size carrying the whole tip mass.
 // Masses (never inflated): link = m' l with m' = evertedMassPerLength; tip body = m' l / 2 (the mean of the tip
 // segment s in [0, l] over a spawn cycle) + tip cap; thin-walled tube inertia I_x = m R^2, I_yz = m (R^2/2 + l^2/12).
-// Contact compliance (model/squeeze.h): every piece carries a linear contact spring with the stiffness of an
-// inflated membrane link at the current body pressure (secant of the constant-perimeter squeeze law up to the fold
-// limit) and critical damping for the piece's mass, so the body can squeeze into openings narrower than 2R as far
+// Contact compliance (model/squeeze.h): a piece pressed from opposite sides (a hole, a gap) meets its contacts
+// through a linear spring with the stiffness of an inflated membrane link at the current body pressure (secant of
+// the constant-perimeter squeeze law up to the fold limit) and critical damping for the piece's mass; a piece
+// touched from one side only has rigid contact (rigid_chain.cpp says why), so the body can squeeze into openings narrower than 2R as far
 // as its pressure-limited thrust pushes it, and no further. At zero pressure the contact is Bullet's rigid one.
 // Friction: links have Coulomb friction in every direction and rolling resistance about their own axis only; the
 // capless tip body has no friction along its axis (eversion lays wall down without sliding) and isotropic rolling
@@ -56,7 +57,7 @@ struct ChainGeometry {
   Eigen::Quaterniond base_orientation = Eigen::Quaterniond::Identity();  // base +x = growth direction
 };
 
-class RigidChain final : public ChainBackend {
+class RigidChain final : public ChainBackend, private ContactModifier {
  public:
   RigidChain(PhysicsWorld& world, const ChainGeometry& geometry);
   ~RigidChain() override;
@@ -108,6 +109,8 @@ class RigidChain final : public ChainBackend {
   double massOf(bool tip) const;
   btVector3 inertiaOf(bool tip) const;
   void applyContactCompliance(btRigidBody& body, bool tip) const;
+  // Before every solve: which points squeeze (see rigid_chain.cpp).
+  void beforeSolve(btPersistentManifold** manifolds, int count) override;
 
   PhysicsWorld& world_;
   ChainGeometry geometry_;
@@ -118,6 +121,8 @@ class RigidChain final : public ChainBackend {
   std::vector<std::unique_ptr<VineJoint>> joints_;
   ChainFilter filter_;
   double contact_pressure_pa_ = 0.0;
+  std::vector<unsigned char> squeezed_;   // per piece, scratch of updateContactPoints: pressed from opposite sides
+  std::vector<btVector3> first_normal_;   // per piece, scratch: its first contact normal this step
 };
 
 }  // namespace vine::sim

@@ -84,6 +84,7 @@ btScalar WarmStartSolver::solveGroupCacheFriendlySetup(btCollisionObject** bodie
                                                        btPersistentManifold** manifolds, int num_manifolds,
                                                        btTypedConstraint** constraints, int num_constraints,
                                                        const btContactSolverInfo& info, btIDebugDraw* debug) {
+  if (modifier_ != nullptr) modifier_->beforeSolve(manifolds, num_manifolds);
   const btScalar r = btSequentialImpulseConstraintSolver::solveGroupCacheFriendlySetup(
       bodies, num_bodies, manifolds, num_manifolds, constraints, num_constraints, info, debug);
   // Rows of one constraint are contiguous and in getInfo2 order; count the row index within the constraint.
@@ -386,9 +387,37 @@ btScalar WarmStartSolver::solveSingleIteration(int iteration, btCollisionObject*
                                                const btContactSolverInfo& info, btIDebugDraw* debug) {
   solveChainBlock();
   solveTipContacts();
-  return btSequentialImpulseConstraintSolver::solveSingleIteration(iteration, bodies, num_bodies, manifolds,
-                                                                   num_manifolds, constraints, num_constraints, info,
-                                                                   debug);
+  const btScalar residual = btSequentialImpulseConstraintSolver::solveSingleIteration(
+      iteration, bodies, num_bodies, manifolds, num_manifolds, constraints, num_constraints, info, debug);
+  projectFrictionCones();
+  return residual;
+}
+
+void WarmStartSolver::projectFrictionCones() {
+  const int contacts = m_tmpSolverContactConstraintPool.size();
+  // Two rows per contact, at m_frictionIndex and m_frictionIndex + 1 (btSequentialImpulseConstraintSolver::
+  // convertContact with SOLVER_USE_2_FRICTION_DIRECTIONS); any other layout is left to Bullet.
+  if (m_tmpSolverContactFrictionConstraintPool.size() != 2 * contacts) return;
+  for (int i = 0; i < contacts; ++i) {
+    const btSolverConstraint& contact = m_tmpSolverContactConstraintPool[i];
+    btSolverConstraint* rows[2] = {&m_tmpSolverContactFrictionConstraintPool[contact.m_frictionIndex],
+                                   &m_tmpSolverContactFrictionConstraintPool[contact.m_frictionIndex + 1]};
+    // The friction force the pair applies: the rows' directions are unit, or shortened by anisotropic friction.
+    const btVector3 force = rows[0]->m_contactNormal1 * rows[0]->m_appliedImpulse +
+                            rows[1]->m_contactNormal1 * rows[1]->m_appliedImpulse;
+    const double limit = std::max(0.0, static_cast<double>(rows[0]->m_friction * contact.m_appliedImpulse));
+    const double magnitude = force.length();
+    if (magnitude <= limit) continue;
+    const double scale = limit / magnitude;
+    for (btSolverConstraint* row : rows) {
+      const double delta = (scale - 1.0) * row->m_appliedImpulse;
+      row->m_appliedImpulse += delta;
+      btSolverBody& a = m_tmpSolverBodyPool[row->m_solverBodyIdA];
+      btSolverBody& b = m_tmpSolverBodyPool[row->m_solverBodyIdB];
+      a.internalApplyImpulse(row->m_contactNormal1 * a.internalGetInvMass(), row->m_angularComponentA, delta);
+      b.internalApplyImpulse(row->m_contactNormal2 * b.internalGetInvMass(), row->m_angularComponentB, delta);
+    }
+  }
 }
 
 btScalar WarmStartSolver::solveGroupCacheFriendlyFinish(btCollisionObject** bodies, int num_bodies,

@@ -45,6 +45,11 @@
 // 3 cm hole stalls the tip with the full 27.5 N thrust (before: 9.5 N and 3.7 N, and 4 cm stalled). Limitation: at
 // 5-10 ms the first impact throws the tip back and a 3 cm hole lets it through, so large steps are still not valid
 // for a tip against walls; the scenes step at 1 ms (RoboSoft: its pushed cylinders need it) or 2 ms (Chavin).
+// Friction cones: Bullet solves each contact's two friction rows (PhysicsWorld asks for two directions; with one,
+// a body at rest has friction along one arbitrary direction only and creeps sideways under a steady load, by an
+// amount that grows with the step) as a box, each row bounded by mu N, which holds up to sqrt(2) mu N
+// diagonally. After every iteration the pair is projected onto the Coulomb cone |f| <= mu N (a scaling of both
+// rows, applied to the bodies as impulses), so the floor holds a load up to mu N in every direction.
 // Warm start: Bullet 3.24 restarts every joint row from zero each step (convertJoint sets m_appliedImpulse = 0).
 // Each VineJoint keeps the force / torque its rows carried in the last step (vine_joint.h) and every row starts
 // from that value (projected onto the row's current axis, clamped to its bounds), scaled by Bullet's contact
@@ -64,7 +69,18 @@
 
 namespace vine::sim {
 
+// Adjusts contact points after collision detection and before they are turned into solver rows (e.g. which of the
+// vine's contacts are compliant, rigid_chain.cpp). Called once per solved group with that group's manifolds.
+class ContactModifier {
+ public:
+  virtual ~ContactModifier() = default;
+  virtual void beforeSolve(btPersistentManifold** manifolds, int count) = 0;
+};
+
 class WarmStartSolver final : public btSequentialImpulseConstraintSolver {
+ public:
+  void setContactModifier(ContactModifier* modifier) { modifier_ = modifier; }  // not owned; nullptr: none
+
  protected:
   btScalar solveGroupCacheFriendlySetup(btCollisionObject** bodies, int num_bodies, btPersistentManifold** manifolds,
                                         int num_manifolds, btTypedConstraint** constraints, int num_constraints,
@@ -100,6 +116,8 @@ class WarmStartSolver final : public btSequentialImpulseConstraintSolver {
   // Tip contacts (see above): gather the rows and build both Delassus matrices; solve them once.
   void buildTipContacts();
   void solveTipContacts();
+  // Scale each contact's two friction rows back onto the Coulomb cone (see above).
+  void projectFrictionCones();
   // Apply joint impulse increments dx (one Vector6 per block joint) to the rows and bodies.
   void applyChainImpulse(const std::vector<Vector6>& dx);
   // x <- K^-1 x with the factorisation of buildChainBlock (x: one Vector6 per block joint).
@@ -129,6 +147,7 @@ class WarmStartSolver final : public btSequentialImpulseConstraintSolver {
   Eigen::MatrixXd delassus_free_;                  // (D + C), motor free
   Eigen::MatrixXd delassus_held_;                  // (D + C), motor row held at its bound
   std::vector<Vector6> tip_dx_;                    // scratch: combined joint impulse increment
+  ContactModifier* modifier_ = nullptr;            // not owned
 };
 
 }  // namespace vine::sim

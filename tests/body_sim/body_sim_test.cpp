@@ -133,7 +133,7 @@ double steadyCurvature(double ratio, double link_length_m) {
 TEST(BodySim, PressureRatioCurvature) {
   const model::RobotDescription d = model::competitionRobot();
   const double p = 14e3;
-  const double expected = model::equilibriumCurvature(d, {p, 0.0, 0.0}, p).norm();
+  const double expected = model::equilibriumCurvature(d, {p, 0.0, 0.0}, p, 0.0).norm();
   const double k1 = steadyCurvature(1.0, 0.025);
   std::printf("curvature at ratio 1: simulated %.3f /m, model equilibrium %.3f /m, notes 4.4: 2.9 /m\n", k1, expected);
   EXPECT_NEAR(k1 / expected, 1.0, 0.3);
@@ -142,7 +142,7 @@ TEST(BodySim, PressureRatioCurvature) {
   for (double ratio : {0.25, 0.5, 1.0, 1.5}) {
     const double k = ratio == 1.0 ? k1 : steadyCurvature(ratio, 0.025);
     std::printf("  ratio %.2f: %.3f /m (model %.3f)\n", ratio, k,
-                model::equilibriumCurvature(d, {ratio * p, 0.0, 0.0}, p).norm());
+                model::equilibriumCurvature(d, {ratio * p, 0.0, 0.0}, p, 0.0).norm());
     EXPECT_GT(k, previous);
     previous = k;
   }
@@ -204,20 +204,30 @@ TEST(BodySim, LinkLengthIndependence) {
 }
 
 // Buckling: a straight 0.6 m body clamped at the base (no gravity) grows into a frictionless wall; the stalled tip
-// then pushes on it with the growth thrust p pi R^2 - T_tail (the motor's cap), which compresses the body. The
-// tail tension sets the push. Above the Euler-Engesser load of a clamped-free column (model::axialBucklingLoad,
-// Le = 2 L, notes 3.4: 3.37 N at 4 kPa, EI_eff = 0.493 N m^2) the body must buckle, and as the bent body's root
-// moment F delta exceeds M_c it kinks; at half that load it must stay straight. The loads are a factor 2 on either
-// side of the threshold so that the 24-link discretisation (Euler-load error < 1 %) and solver compliance cannot
-// decide the outcome. A 0.01 rad misalignment of the base against the wall normal is the imperfection that lets a
-// supercritical column leave the straight state.
-double bucklingDeflection(double load_ratio) {
+// then pushes on it with the growth thrust p pi R^2 - T_tail (the motor's cap), which compresses the body; the tail
+// tension sets the push. Two ways to fail, both checked with loads a factor 2 away from their thresholds:
+//  * Euler-Engesser: above the load of a clamped-free column (model::axialBucklingLoad, Le = 2 L, notes 3.4:
+//    3.37 N at 4 kPa, EI_eff = 0.493 N m^2, mostly the film's own E pi R^3 t) the column leaves the straight state.
+//  * Eccentric kink: the wall carries only p pi R^2 - T (pouch_motor.cpp), which at the stall equals the push F, so
+//    its wrinkling moment is F R / 2: a column whose offset from the load line exceeds R / 2 wrinkles at the root
+//    and, past R (M_c = F R), kinks, whatever its Euler load (notes 3.4: F e >= M_w). Below the Euler load the
+//    offset is the imperfection amplified by 1 / (1 - F / F_cr) = 2 at half the load.
+// The imperfection is a misalignment of the base against the wall normal: 0.004 rad puts the amplified tip offset
+// at 0.005 m (R / 5: straight), 0.1 rad at 0.12 m (5 R: the wall wrinkles and the column folds well beyond the
+// elastic amplification, which alone would double the 0.1 L imperfection to 0.2 L).
+struct Buckled {
+  double lateral_per_length = 0.0;  // tip offset from the base axis / L
+  double max_curvature = 0.0;       // largest joint curvature [1/m], printed
+};
+
+Buckled buckle(double load_ratio, double misalignment_rad) {
   const double length = 0.6;
   const double p = 4e3;
   VineSimConfig c = config(0.025, length, false, 0.0);
-  c.base_orientation = Eigen::Quaterniond(Eigen::AngleAxisd(0.01, Eigen::Vector3d::UnitZ()));
+  c.base_orientation = Eigen::Quaterniond(Eigen::AngleAxisd(misalignment_rad, Eigen::Vector3d::UnitZ()));
   VineSim sim(c);
   const double gap = 0.06;  // the capsule's end cap reaches R = 0.025 m beyond the tip point: 3.5 cm of growth
+  // The wall is normal to +x: the tip meets it 0.06 m beyond the straight body's end, wherever it is aimed.
   sim.addBox(Eigen::Vector3d(0.05, 0.5, 0.5), Eigen::Vector3d(length + gap + 0.05, 0.0, 0.0),
              Eigen::Quaterniond::Identity(), 0.0, SurfaceProperties{0.0});
   const double end_load = p * std::numbers::pi * c.robot.body_radius_m * c.robot.body_radius_m;
@@ -225,23 +235,24 @@ double bucklingDeflection(double load_ratio) {
   BodyInputs in = inputs(0.05, p);
   in.tail_tension_n = end_load - push;
   run(sim, in, 2.0);
-  // Lateral tip offset from the base axis (the imperfection alone gives 0.01 L).
   const Eigen::Vector3d axis = c.base_orientation * Eigen::Vector3d::UnitX();
   const Eigen::Vector3d tip = sim.body().tipPosition();
-  const double lateral = (tip - tip.dot(axis) * axis).norm();
-  double kmax = 0.0;
-  for (int j = 0; j <= sim.body().links(); ++j) kmax = std::max(kmax, sim.body().jointCurvature(j).norm());
-  std::printf("buckling: push %.2f N = %.2f F_cr, tip thrust %.2f N, lateral tip offset %.4f m, max kappa %.2f /m\n",
-              push, load_ratio, sim.body().tipThrust(), lateral, kmax);
-  return lateral / length;
+  Buckled b;
+  b.lateral_per_length = (tip - tip.dot(axis) * axis).norm() / length;
+  for (int j = 0; j <= sim.body().links(); ++j) b.max_curvature = std::max(b.max_curvature, sim.body().jointCurvature(j).norm());
+  std::printf("buckling: push %.2f N = %.2f F_cr, misalignment %.3f rad, tip thrust %.2f N, lateral tip offset "
+              "%.4f L, max kappa %.2f /m\n", push, load_ratio, misalignment_rad, sim.body().tipThrust(),
+              b.lateral_per_length, b.max_curvature);
+  return b;
 }
 
-TEST(BodySim, AxialLoadAboveBucklingLoadKinksBelowDoesNot) {
-  // Below: amplification of the imperfection by 1 / (1 - F/F_cr) = 2 keeps the tip within 0.03 L.
-  EXPECT_LT(bucklingDeflection(0.5), 0.03);
-  // Above: the column leaves the straight state and folds sideways by a sizable fraction of L (0.2 L is 20x the
-  // imperfection).
-  EXPECT_GT(bucklingDeflection(2.0), 0.2);
+TEST(BodySim, AxialLoadBucklesAboveEulerOrWhenEccentricKinksOtherwiseNot) {
+  // Below the Euler load with a small imperfection: straight (offset within R / 2 = 0.021 L).
+  EXPECT_LT(buckle(0.5, 0.004).lateral_per_length, 0.021);
+  // Above: the column leaves the straight state and folds sideways (0.2 L is 40x the imperfection).
+  EXPECT_GT(buckle(2.0, 0.004).lateral_per_length, 0.2);
+  // Below the Euler load but with an offset of 5 R: the wrinkled root gives way, beyond elastic amplification.
+  EXPECT_GT(buckle(0.5, 0.1).lateral_per_length, 0.3);
 }
 
 // Freezing: grow on the floor from a pre-grown 3 m body, then steer with one actuator while still growing; the tip

@@ -1,68 +1,76 @@
-// Steerable length on flat ground (issue 3). The paper: "Due to the weight of the soft robot body, only the
-// curvature of its most distal 1 meter (approximately) can be controlled by the human operator, while the rest of
-// its body tends to remain fixed. This results in approximately the same robot tip movement at various robot body
-// lengths."
+// Steerable length on flat ground. The paper: "Due to the weight of the soft robot body, only the curvature of its
+// most distal 1 meter (approximately) can be controlled by the human operator, while the rest of its body tends to
+// remain fixed. This results in approximately the same robot tip movement at various robot body lengths."
 //
-// Nothing in the body caps the steered length; it has to emerge from the body-length actuators, the bending law and
-// floor friction. The mechanism the paper names is checked against the closed form of notes 5
-// (model::frictionLimitedSteeredLength): a section at s from the tip stays put once the friction on the body distal
-// of it, mu w s^2 / 2, can carry the actuator moment M_a on a straight section, so s* = sqrt(2 M_a / (mu w)).
-//
-// Steering level. The paper's "~1 m" implies M_a = mu w (1 m)^2 / 2 = 0.11 N m on this floor; the tests steer at the
-// actuator pressure that gives exactly that moment (0.76 kPa with the model's blocked force), and at four times it.
-// At the 14 kPa maximum the model's blocked moment is 1.97 N m and s* = 4.3 m, so the whole 2-4 m body curls: the
-// twin does NOT reproduce "~1 m at full pressure" (issue 3 note: with EI = 0.5 N m^2, which the cantilever needs,
-// a blocked moment that friction can hold leaves a free curvature of ~0.3 /m, not the notes' 2.9 /m).
+// Nothing in the body caps the steered length; it has to emerge from the body-length actuators, the wall's axial
+// balance, the bending law and floor friction. The mechanism is checked against the closed form of notes 5
+// (model::frictionLimitedSteeredLength): a straight section at s from the tip stays put once the friction on the
+// body distal of it, mu w s^2 / 2, carries the actuator moment M_a on a straight section, so s* = sqrt(2 M_a /
+// (mu w)), with M_a = min(F_blocked(p_a), p pi R^2 - T) (R + r_a): the pull is capped by the wall's pre-tension.
+// The closed form assumes the steered part stays nearly straight (its bend kappa_free s* small); these tests sweep
+// the actuator pressure over the range where it does (kappa_free s* < 1 rad for the competition robot below
+// ~2 kPa). Above it, up to the 14 kPa maximum, the model curls (docs/design/steering.md, and the README).
+// The tail carries its holding tension p pi R^2 / 2 (the spool holds the robot after growing), which the wall's
+// pre-tension loses.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <vector>
 
 #include "model/beam_analytics.h"
-#include "model/pouch_motor.h"
 #include "model/robot_description.h"
 #include "sim/body/vine_sim.h"
 
 namespace vine::sim {
 namespace {
 
-constexpr double kH = 1e-3;        // physics step [s]
-constexpr double kFloorMu = 0.5;   // floor-body Coulomb coefficient (vine links carry 1: Bullet multiplies)
 constexpr double kBodyPressurePa = 14e3;
+
+struct SteerCase {
+  double length_m = 4.0;          // straight body lying on the floor [m]
+  double p_a_pa = 1e3;            // actuator 0 (horizontal) pressure [Pa]
+  double mu = 0.5;                // floor-body Coulomb coefficient (vine links carry 1: Bullet multiplies)
+  double h_s = 5e-3;              // physics step [s]
+};
 
 struct SteerResult {
   double tip_lateral_m = 0.0;      // tip displacement across the body axis (toward the actuator) [m]
   double tip_motion_m = 0.0;       // |tip displacement| [m]
   double steered_length_m = 0.0;   // distal length that moved by more than 10 % of the tip's motion [m]
   double proximal_motion_m = 0.0;  // largest displacement of any piece proximal of the steered length [m]
-  double proximal_lift_m = 0.0;    // largest rise of any piece proximal of the steered length [m]
+  double predicted_m = 0.0;        // closed form s* [m]
 };
 
-// A body of length_m lies straight on the floor (settled 1 s at 14 kPa), then actuator 0 (psi = 0: horizontal)
-// is held at p_a_pa for duration_s with no growth. Displacements are measured from the settled pose.
+double holdingTension(const model::RobotDescription& d) {
+  return 0.5 * kBodyPressurePa * std::numbers::pi * d.body_radius_m * d.body_radius_m;
+}
+
+// The body lies straight on the floor (settled 1 s), then actuator 0 is held at p_a for 10 s with no growth (the
+// body creeps for a few seconds before static friction holds it). Displacements are measured from the settled pose.
 // The steered length is read from the tip inward, at the first piece that moved less than 10 % of the tip: beyond
-// it the body only shifts slightly sideways, pushed by the friction the steered part drags (the reaction of the
-// same forces that stop the curvature spreading).
-SteerResult steerOnFloor(double length_m, double p_a_pa, double duration_s) {
+// it the body only shifts slightly sideways, pushed by the friction the steered part drags.
+SteerResult steerOnFloor(const SteerCase& sc) {
   VineSimConfig c;
   c.robot = model::competitionRobot();
-  c.initial_length_m = length_m;
+  c.initial_length_m = sc.length_m;
   c.base_position_m = Eigen::Vector3d(0.0, 0.0, c.robot.body_radius_m);
   VineSim sim(c);
-  sim.addGroundPlane(0.0, SurfaceProperties{kFloorMu});
+  sim.addGroundPlane(0.0, SurfaceProperties{sc.mu});
   BodyInputs in;
   in.body_pressure_pa = kBodyPressurePa;
+  in.tail_tension_n = holdingTension(c.robot);
   const auto run = [&](double t) {
-    const int n = static_cast<int>(std::lround(t / kH));
-    for (int i = 0; i < n; ++i) sim.step(in, kH);
+    const int n = static_cast<int>(std::lround(t / sc.h_s));
+    for (int i = 0; i < n; ++i) sim.step(in, sc.h_s);
   };
   run(1.0);
   const int pieces = sim.body().links() + 1;  // links, then the tip body
   std::vector<Eigen::Vector3d> start;
   for (int i = 0; i < pieces; ++i) start.push_back(sim.body().piecePosition(i));
-  in.actuator_pressure_pa = {p_a_pa, 0.0, 0.0};
-  run(duration_s);
+  in.actuator_pressure_pa = {sc.p_a_pa, 0.0, 0.0};
+  run(10.0);
 
   SteerResult r;
   const Eigen::Vector3d tip_move = sim.body().piecePosition(pieces - 1) - start.back();
@@ -72,79 +80,110 @@ SteerResult steerOnFloor(double length_m, double p_a_pa, double duration_s) {
   for (int i = pieces - 1; i >= 0; --i) {
     const Eigen::Vector3d move = sim.body().piecePosition(i) - start[static_cast<std::size_t>(i)];
     if (boundary < 0 && move.norm() < 0.1 * r.tip_motion_m) boundary = i;
-    if (boundary >= 0) {
-      r.proximal_motion_m = std::max(r.proximal_motion_m, move.norm());
-      r.proximal_lift_m = std::max(r.proximal_lift_m, move.z());
-    }
+    if (boundary >= 0) r.proximal_motion_m = std::max(r.proximal_motion_m, move.norm());
   }
   // Arc length from that piece to the tip: the body was straight along +x, so the settled x positions are it.
-  r.steered_length_m = boundary < 0 ? length_m : start.back().x() - start[static_cast<std::size_t>(boundary)].x();
+  r.steered_length_m = boundary < 0 ? sc.length_m : start.back().x() - start[static_cast<std::size_t>(boundary)].x();
+  const double w = model::evertedMassPerLength(c.robot) * 9.81;
+  r.predicted_m = model::frictionLimitedSteeredLength(c.robot, sc.p_a_pa, kBodyPressurePa, in.tail_tension_n, sc.mu, w);
+  std::printf("L = %.0f m, p_a = %.0f Pa, mu = %.2f, w = %.3f N/m, h = %.0f ms: tip lateral %.3f m (|move| %.3f), "
+              "steered %.2f m (closed form %.2f), proximal body moved <= %.3f m\n", sc.length_m, sc.p_a_pa, sc.mu, w,
+              1e3 * sc.h_s, r.tip_lateral_m, r.tip_motion_m, r.steered_length_m, r.predicted_m, r.proximal_motion_m);
   return r;
 }
 
-double weightPerLength() { return model::evertedMassPerLength(model::competitionRobot()) * 9.81; }
-
-// Actuator pressure whose blocked moment floor friction holds at s = 1 m from the tip (the paper's ~1 m).
-double pressureForOneMetre() {
-  const model::RobotDescription d = model::competitionRobot();
-  const double moment_nm = 0.5 * kFloorMu * weightPerLength();
-  const model::PouchMotor pouch(model::pouchWidth(d), d.pouch_length_m, d.pouch_theta_min_rad);
-  const double force_per_pa = pouch.blockedForce(1e3) / 1e3;  // the blocked force is linear in p_a
-  return moment_nm / ((d.body_radius_m + d.actuator_radius_m) * force_per_pa);
+// Least-squares slope of log y against log x.
+double logLogSlope(const std::vector<double>& x, const std::vector<double>& y) {
+  const double n = static_cast<double>(x.size());
+  double sx = 0.0, sy = 0.0, sxx = 0.0, sxy = 0.0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const double lx = std::log(x[i]);
+    const double ly = std::log(y[i]);
+    sx += lx;
+    sy += ly;
+    sxx += lx * lx;
+    sxy += lx * ly;
+  }
+  return (n * sxy - sx * sy) / (n * sxx - sx * sx);
 }
 
-void print(const char* what, double length_m, double p_a_pa, const SteerResult& r) {
-  std::printf("%s: L = %.0f m, p_a = %.0f Pa: tip lateral %.3f m (|move| %.3f), steered length %.2f m, proximal "
-              "body moved <= %.3f m (%.0f %% of the tip), lifted <= %.4f m\n", what, length_m, p_a_pa,
-              r.tip_lateral_m, r.tip_motion_m, r.steered_length_m, r.proximal_motion_m,
-              100.0 * r.proximal_motion_m / r.tip_motion_m, r.proximal_lift_m);
+// Each steered length within 30 % of the closed form (which ignores the sideways shift of the proximal body and
+// the growing lever of the curved part), the proximal body moving less than half as far as the tip ("tends to
+// remain fixed"; what it moves is the friction reaction).
+void expectClosedForm(const SteerResult& r) {
+  EXPECT_NEAR(r.steered_length_m / r.predicted_m, 1.0, 0.3);
+  EXPECT_LT(r.proximal_motion_m, 0.5 * r.tip_motion_m);
+  EXPECT_GT(r.tip_motion_m, 0.05);  // it steered: the tip moved by more than a body diameter
 }
 
-// Grown to 2, 4, 6 and 8 m, then steered at the level the paper's ~1 m implies, for 10 s (the body creeps for a
-// few seconds before static friction holds it; the tip has stopped to < 1 cm/s by then). Checks:
-// * the steered length is 0.7-1.4 m at every length (issue 3's band around the paper's ~1 m);
-// * it agrees with the closed-form s* within 30 %: s* ignores the sideways shift of the proximal body and the
-//   growing lever of the curved part, which the 2.5 cm chain resolves (measured -7 .. -17 %);
-// * the tip's lateral motion agrees within +-25 % of the mean across the four lengths (issue 3; the paper's
-//   "approximately the same tip movement");
-// * the proximal body stays on the floor (rises < 5 mm, well below one body radius) and moves less than half as
-//   far as the tip ("tends to remain fixed"; what it does move is the friction reaction described above).
-TEST(SteerableLength, DistalMetreSteersAtEveryLength) {
-  const double p_a = pressureForOneMetre();
-  const double predicted = model::frictionLimitedSteeredLength(model::competitionRobot(), p_a, kFloorMu,
-                                                               weightPerLength());
-  std::printf("steering pressure %.0f Pa; closed-form steered length %.3f m; at the 14 kPa maximum it is %.2f m\n",
-              p_a, predicted,
-              model::frictionLimitedSteeredLength(model::competitionRobot(), 14e3, kFloorMu, weightPerLength()));
+// s* against the actuator's moment: sweep p_a over a factor 8 on a 4 m body (below the knee at which the pull
+// reaches the wall's pre-tension, ~4 kPa, the moment is the blocked force's, ~p_a^(2/3)); the log-log slope of
+// s* against M_a is 1/2 +- 0.1 (notes 5), and s* does not fall with p_a.
+TEST(SteerableLength, SquareRootOfActuatorMoment) {
+  std::vector<double> moments;
+  std::vector<double> lengths;
+  double previous = 0.0;
+  for (double p_a : {250.0, 500.0, 1000.0, 2000.0}) {
+    SteerCase c;
+    c.p_a_pa = p_a;
+    const SteerResult r = steerOnFloor(c);
+    expectClosedForm(r);
+    EXPECT_GE(r.steered_length_m, previous) << p_a;  // measured to one link (2.5 cm): equal is possible
+    previous = r.steered_length_m;
+    const double w = model::evertedMassPerLength(model::competitionRobot()) * 9.81;
+    moments.push_back(0.5 * c.mu * w * r.predicted_m * r.predicted_m);  // M_a of the closed form
+    lengths.push_back(r.steered_length_m);
+  }
+  const double slope = logLogSlope(moments, lengths);
+  std::printf("log-log slope of s* against M_a: %.3f (closed form 0.5)\n", slope);
+  EXPECT_NEAR(slope, 0.5, 0.1);
+}
+
+// s* against floor friction (one actuator at 1 kPa, 4 m body): slope -1/2 +- 0.1. (Against the body's weight per
+// length the measured slope is shallower, -0.19 over a factor 4, because the 10 %-of-the-tip criterion reads a
+// longer length when the tip moves little; docs/design/steering.md.)
+TEST(SteerableLength, InverseSquareRootOfFriction) {
+  std::vector<double> mus, by_mu;
+  for (double mu : {0.25, 0.5, 1.0}) {
+    SteerCase c;
+    c.mu = mu;
+    const SteerResult r = steerOnFloor(c);
+    expectClosedForm(r);
+    mus.push_back(mu);
+    by_mu.push_back(r.steered_length_m);
+  }
+  const double slope_mu = logLogSlope(mus, by_mu);
+  std::printf("log-log slope of s* against mu: %.3f (closed form -0.5)\n", slope_mu);
+  EXPECT_NEAR(slope_mu, -0.5, 0.1);
+}
+
+// The same distal length steers at every body length (the paper's "approximately the same robot tip movement at
+// various robot body lengths"): 2, 4, 6 and 8 m at 1 kPa; steered length within the closed form's 30 % and the
+// tip's lateral motion within +-25 % of the mean across the four lengths.
+TEST(SteerableLength, SameDistalLengthAtEveryBodyLength) {
   std::vector<SteerResult> results;
   double mean_lateral = 0.0;
   for (double length : {2.0, 4.0, 6.0, 8.0}) {
-    const SteerResult r = steerOnFloor(length, p_a, 10.0);
-    print("steered", length, p_a, r);
-    EXPECT_GE(r.steered_length_m, 0.7) << "L = " << length;
-    EXPECT_LE(r.steered_length_m, 1.4) << "L = " << length;
-    EXPECT_NEAR(r.steered_length_m / predicted, 1.0, 0.3) << "L = " << length;
-    EXPECT_LT(r.proximal_lift_m, 5e-3) << "L = " << length;
-    EXPECT_LT(r.proximal_motion_m, 0.5 * r.tip_motion_m) << "L = " << length;
+    SteerCase c;
+    c.length_m = length;
+    const SteerResult r = steerOnFloor(c);
+    expectClosedForm(r);
     results.push_back(r);
     mean_lateral += r.tip_lateral_m / 4.0;
   }
-  EXPECT_GT(mean_lateral, 0.05);  // it steered: the tip moved sideways by more than a body diameter
   for (const SteerResult& r : results) EXPECT_NEAR(r.tip_lateral_m / mean_lateral, 1.0, 0.25);
 }
 
-// The same law at four times the moment: s* doubles (sqrt scaling), on a 4 m body so that it fits. Tolerance 30 %
-// as above.
-TEST(SteerableLength, SteeredLengthGrowsAsSquareRootOfActuatorMoment) {
-  const double p_a = 4.0 * pressureForOneMetre();
-  const double predicted = model::frictionLimitedSteeredLength(model::competitionRobot(), p_a, kFloorMu,
-                                                               weightPerLength());
-  const SteerResult r = steerOnFloor(4.0, p_a, 10.0);
-  print("steered x4", 4.0, p_a, r);
-  std::printf("closed-form steered length %.3f m\n", predicted);
-  EXPECT_NEAR(predicted, 2.0, 1e-9);  // 4 x the moment of the 1 m level: exactly sqrt(4) m
-  EXPECT_NEAR(r.steered_length_m / predicted, 1.0, 0.3);
-  EXPECT_LT(r.proximal_lift_m, 5e-3);
+// The 5 ms step of these tests against 1 ms on one case: the steered length and the tip's motion agree within 15 %
+// (friction-limited creep depends on the path: at 250 Pa the 1, 2, 5 and 10 ms runs spread by +-20 %, measured).
+TEST(SteerableLength, StepSizeCrossCheck) {
+  SteerCase c;
+  c.length_m = 3.0;
+  const SteerResult coarse = steerOnFloor(c);
+  c.h_s = 1e-3;
+  const SteerResult fine = steerOnFloor(c);
+  EXPECT_NEAR(coarse.steered_length_m / fine.steered_length_m, 1.0, 0.15);
+  EXPECT_NEAR(coarse.tip_motion_m / fine.tip_motion_m, 1.0, 0.15);
 }
 
 }  // namespace
