@@ -10,9 +10,10 @@ target_link_libraries(vine_sim
   PUBLIC vine_model vine_controller vine_scenes vine_render
   PRIVATE vinesim::options vinesim::dep_bullet vinesim::dep_sundials fmt::fmt nlohmann_json::nlohmann_json)
 
-# vine_batch: what `regress` and `sweep` share (run/metrics, run/batch_run):
-# a run to the end with its metrics, and the thread pool.
-add_library(vine_batch STATIC run/metrics.cpp run/batch_run.cpp)
+# vine_batch: what `regress` and `sweep` share (run/metrics, run/batch_run,
+# run/sweep_table, run/regress_check), for the CLI and the Python module: a
+# run to the end with its metrics, the thread pool, results rows, verdicts.
+add_library(vine_batch STATIC run/metrics.cpp run/batch_run.cpp run/sweep_table.cpp run/regress_check.cpp)
 target_include_directories(vine_batch PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(vine_batch
   PUBLIC vine_sim vine_scenes nlohmann_json::nlohmann_json

@@ -13,6 +13,7 @@
 #include "scenes/diagnostic.h"
 #include "scenes/yaml_document.h"
 #include "sim/run/batch_run.h"
+#include "sim/run/regress_check.h"
 #include "sim/run/summary.h"
 
 namespace vine::cli {
@@ -25,26 +26,9 @@ constexpr int kExitMiss = 1;
 constexpr int kExitBadInput = 2;
 constexpr int kExitDiverged = 3;
 
-struct Row {
-  std::string case_name;
-  std::string metric;
-  double golden = 0.0;
-  double tolerance = 0.0;
-  std::string golden_shown;      // the golden as printed (exact metrics: the golden string)
-  bool exact = false;            // compared as text (scenes::isExactMetric)
-  std::string got;               // as printed
-  std::optional<double> value;   // none: null or missing
-  bool pass = false;
-  std::string note;              // why it failed, for JUnit
-};
+using Row = sim::MetricVerdict;
 
 std::string formatNumber(double v) { return fmt::format("{}", v); }
-
-// CASES.golden next to CASES.yaml: the reference tip paths of --update.
-std::string goldenDirectory(const std::string& cases) {
-  fs::path p(cases);
-  return (p.parent_path() / (p.stem().string() + ".golden")).string();
-}
 
 std::string defaultJunitPath(const std::string& cases) {
   fs::path p(cases);
@@ -188,24 +172,17 @@ int regressCases(const RegressOptions& options, const std::string& vinesim_versi
     return kExitBadInput;
   }
   const auto& cases = loaded.value->cases;
-  const std::string golden_dir = goldenDirectory(options.cases);
+  const std::string golden_dir = sim::goldenDirectory(options.cases);
 
-  // Reference tip paths stored by an earlier --update.
+  // Reference tip paths stored by an earlier --update (not read by --update, which replaces them).
   std::vector<std::optional<sim::TipPath>> references(cases.size());
-  std::vector<scenes::Diagnostic> diags;
-  for (std::size_t i = 0; i < cases.size(); ++i) {
-    const std::string ref = golden_dir + "/" + sim::safeRunName(cases[i].name) + ".tip.csv";
-    if (options.update || !fs::exists(ref)) continue;
-    auto path = sim::readTipPathCsv(ref);
-    if (path.ok()) {
-      references[i] = std::move(*path.value);
-    } else {
-      diags.insert(diags.end(), path.diagnostics.begin(), path.diagnostics.end());
+  if (!options.update) {
+    auto loaded_refs = sim::loadReferenceTipPaths(options.cases, cases);
+    if (!loaded_refs.ok()) {
+      for (const auto& d : loaded_refs.diagnostics) fmt::print(stderr, "{}\n", scenes::formatDiagnostic(d));
+      return kExitBadInput;
     }
-  }
-  if (!diags.empty()) {
-    for (const auto& d : diags) fmt::print(stderr, "{}\n", scenes::formatDiagnostic(d));
-    return kExitBadInput;
+    references = std::move(*loaded_refs.value);
   }
 
   std::vector<sim::BatchRunResult> results(cases.size());
@@ -230,26 +207,10 @@ int regressCases(const RegressOptions& options, const std::string& vinesim_versi
   std::vector<double> wall(cases.size(), 0.0);
   std::vector<std::string> names;
   for (std::size_t i = 0; i < cases.size(); ++i) {
-    const auto& summary = results[i].summary;
     names.push_back(cases[i].name);
-    if (auto w = sim::metricValue(summary, "wall_time_s")) wall[i] = *w;
-    for (const auto& m : cases[i].metrics) {
-      Row row;
-      row.case_name = cases[i].name;
-      row.metric = m.metric;
-      row.golden = m.golden;
-      row.tolerance = m.tolerance;
-      row.exact = scenes::isExactMetric(m.metric);
-      row.golden_shown = row.exact ? m.golden_text : formatNumber(m.golden);
-      row.value = sim::metricValue(summary, m.metric);
-      row.got = sim::metricText(summary, m.metric);
-      row.pass = row.exact ? row.got == m.golden_text : row.value && std::abs(*row.value - m.golden) <= m.tolerance;
-      if (results[i].exit_code != kExitOk) {
-        row.pass = false;
-        row.note = " (the run failed: " + results[i].error + ")";
-      }
-      rows.push_back(row);
-    }
+    if (auto w = sim::metricValue(results[i].summary, "wall_time_s")) wall[i] = *w;
+    const std::vector<Row> verdicts = sim::checkCase(cases[i], results[i]);
+    rows.insert(rows.end(), verdicts.begin(), verdicts.end());
   }
 
   const std::size_t misses = static_cast<std::size_t>(std::count_if(rows.begin(), rows.end(), [](const Row& r) { return !r.pass; }));
@@ -311,7 +272,7 @@ int regressCases(const RegressOptions& options, const std::string& vinesim_versi
     try {
       fs::create_directories(golden_dir);
       for (std::size_t i = 0; i < cases.size(); ++i) {
-        sim::writeFileAtomically(golden_dir + "/" + sim::safeRunName(cases[i].name) + ".tip.csv",
+        sim::writeFileAtomically(sim::referenceTipPathFile(options.cases, cases[i].name),
                                  sim::formatTipPathCsv(results[i].tip_path));
       }
       sim::writeFileAtomically(options.cases, text);

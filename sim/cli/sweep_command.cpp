@@ -16,6 +16,7 @@
 #include "scenes/diagnostic.h"
 #include "sim/run/batch_run.h"
 #include "sim/run/summary.h"
+#include "sim/run/sweep_table.h"
 
 namespace vine::cli {
 namespace {
@@ -26,19 +27,6 @@ using nlohmann::json;
 constexpr int kExitOk = 0;
 constexpr int kExitBadInput = 2;
 constexpr int kExitDiverged = 3;
-
-// Metrics every results table carries after the sweep's own.
-const std::vector<std::string>& standardColumns() {
-  static const std::vector<std::string> cols{"grown_length_m",
-                                             "slack_max_m",
-                                             "growth_overshoot_max_mps",
-                                             "growth_speed_rms_error_mps",
-                                             "obstacles_passed",
-                                             "completion_time_s",
-                                             "buckled",
-                                             "state_hash"};
-  return cols;
-}
 
 // "I/N" with 0 <= I < N.
 bool parseShard(const std::string& s, std::size_t& index, std::size_t& count) {
@@ -207,18 +195,10 @@ int sweepRuns(const SweepOptions& options, const std::string& vinesim_version) {
   // Combined tables from every summary of the selection on disk (this
   // shard's and the others'), so that the last shard, or a final run
   // without --shard that only resumes, leaves the whole table.
-  std::vector<std::string> override_cols;
-  for (std::size_t i : selection) {
-    for (const auto& o : sweep.runs[i].run.overrides) {
-      if (std::find(override_cols.begin(), override_cols.end(), o.path) == override_cols.end()) {
-        override_cols.push_back(o.path);
-      }
-    }
-  }
-  std::vector<std::string> metric_cols = sweep.metrics;
-  for (const auto& m : standardColumns()) {
-    if (std::find(metric_cols.begin(), metric_cols.end(), m) == metric_cols.end()) metric_cols.push_back(m);
-  }
+  std::vector<const scenes::SweepRun*> selected;
+  for (std::size_t i : selection) selected.push_back(&sweep.runs[i]);
+  const std::vector<std::string> override_cols = sim::sweepOverrideColumns(selected);
+  const std::vector<std::string> metric_cols = sim::sweepMetricColumns(sweep.metrics);
   std::string csv = "run,status";
   for (const auto& c : override_cols) csv += "," + csvField(c);
   for (const auto& c : metric_cols) csv += "," + csvField(c);
@@ -235,30 +215,10 @@ int sweepRuns(const SweepOptions& options, const std::string& vinesim_version) {
     const std::string status = summary->value("status", std::string("?"));
     any_failed = any_failed || status == "diverged";
     csv += csvField(sweep.runs[i].name) + "," + status;
-    json row{{"run", sweep.runs[i].name}, {"status", status}};
-    json overrides = json::object();
-    for (const auto& c : override_cols) {
-      std::string value;
-      for (const auto& o : sweep.runs[i].run.overrides) {
-        if (o.path == c) value = o.value;
-      }
-      csv += "," + csvField(value);
-      overrides[c] = value;
-    }
-    json metrics = json::object();
-    for (const auto& c : metric_cols) {
-      csv += "," + csvField(sim::metricText(*summary, c));
-      if (const auto v = sim::metricValue(*summary, c)) {
-        metrics[c] = *v;
-      } else {
-        const std::string t = sim::metricText(*summary, c);
-        metrics[c] = t == "null" ? json(nullptr) : json(t);
-      }
-    }
+    for (const auto& c : override_cols) csv += "," + csvField(sim::overrideValue(sweep.runs[i], c));
+    for (const auto& c : metric_cols) csv += "," + csvField(sim::metricText(*summary, c));
     csv += "\n";
-    row["overrides"] = overrides;
-    row["metrics"] = metrics;
-    table.push_back(row);
+    table.push_back(sim::sweepResultRow(sweep.runs[i], *summary, override_cols, metric_cols));
   }
   // Wall-clock fields stay in the per-run summaries: the tables hold only
   // what the simulation decides, so they are byte-identical for any --jobs.
