@@ -58,6 +58,15 @@ ControllerOutput VineController::update(const ControllerInput& in) {
   return out;
 }
 
+ControllerState VineController::state() const {
+  return ControllerState{encoder_.previousCount(), encoder_.hasPrevious(), motor_pi_.integral_rad()};
+}
+
+void VineController::restore(const ControllerState& state) {
+  encoder_.restore(state.encoder_previous_count, state.encoder_has_previous);
+  motor_pi_.restoreIntegral(state.pi_integral_rad);
+}
+
 void VineController::reset() {
   encoder_.reset();
   motor_pi_.reset();

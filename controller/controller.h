@@ -20,6 +20,7 @@
 #pragma once
 
 #include "controller/config.h"
+#include "controller/controller_state.h"
 #include "controller/encoder_speed.h"
 #include "controller/io.h"
 #include "controller/motor_pi.h"
@@ -34,6 +35,10 @@ class VineController {
   ControllerOutput update(const ControllerInput& input);
   // Back to the state after construction (integrator 0, no encoder reference).
   void reset();
+  // The state carried between periods, and its restoration (capture/restore
+  // of a run): after restore(state()) the next update() is unchanged.
+  ControllerState state() const;
+  void restore(const ControllerState& state);
 
   const ControllerConfig& config() const { return config_; }
 

@@ -16,6 +16,11 @@ double EncoderSpeedEstimator::update(std::int64_t count) {
   return rad_per_count_per_period_ * static_cast<double>(delta);
 }
 
+void EncoderSpeedEstimator::restore(std::int64_t previous_count, bool has_previous) {
+  previous_count_ = previous_count;
+  has_previous_ = has_previous;
+}
+
 void EncoderSpeedEstimator::reset() {
   previous_count_ = 0;
   has_previous_ = false;

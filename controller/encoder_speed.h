@@ -21,6 +21,10 @@ class EncoderSpeedEstimator {
   // Feed the counter value read this period; returns the speed estimate.
   double update(std::int64_t count);
   void reset();
+  // The reference the next update() differences against (capture/restore).
+  std::int64_t previousCount() const { return previous_count_; }
+  bool hasPrevious() const { return has_previous_; }
+  void restore(std::int64_t previous_count, bool has_previous);
 
  private:
   double rad_per_count_per_period_;  // 2 pi / (counts_per_rev dt) [rad/s per count]

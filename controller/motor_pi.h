@@ -49,6 +49,8 @@ class MotorSpeedPi {
   // Clears the integrator.
   void reset();
   double integral_rad() const { return integral_rad_; }
+  // Sets the integrator (capture/restore of a run) [rad].
+  void restoreIntegral(double integral_rad) { integral_rad_ = integral_rad; }
 
  private:
   double k_p_v_per_radps_;

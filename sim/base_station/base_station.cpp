@@ -10,6 +10,7 @@
 #include <string>
 
 #include "model/base_station/motor_spool.h"
+#include "sim/base_station/base_station_snapshot.h"
 
 namespace vine::sim {
 
@@ -180,6 +181,21 @@ struct BaseStation::Impl {
     return s;
   }
 
+  // Continues from a snapshot: the counters resume from it, CVODE restarts at its state.
+  void restoreFrom(const BaseStationSnapshot& s) {
+    x = s.x;
+    t = s.t_s;
+    inputs = s.inputs;
+    mode = s.mode;
+    banked = s.stats;
+    root_returns = s.stats.root_returns;
+    reinits = s.stats.reinits;
+    storeState();
+    check(CVodeReInit(cvode.get(), t, y.get()), "CVodeReInit");
+    ++reinits;
+    refreshState();
+  }
+
   void advance(double t_next) {
     if (!(t_next > t)) throw std::invalid_argument("BaseStation::advance: t_next must exceed the current time");
     applyTransitions();
@@ -267,5 +283,13 @@ std::int64_t BaseStation::encoderCount() const {
 CvodeStats BaseStation::stats() const { return impl_->counters(); }
 
 const bs::BaseStationPlant& BaseStation::plant() const { return impl_->plant; }
+
+BaseStationSnapshot BaseStation::capture() {
+  const BaseStationSnapshot s{impl_->x, impl_->t, impl_->inputs, impl_->mode, impl_->counters()};
+  impl_->restoreFrom(s);
+  return s;
+}
+
+void BaseStation::restore(const BaseStationSnapshot& snapshot) { impl_->restoreFrom(snapshot); }
 
 }  // namespace vine::sim

@@ -69,6 +69,8 @@ struct BaseStationState {
   double stored_mass_kg = 0.0;       // air in tank, supply nodes and volumes
 };
 
+struct BaseStationSnapshot;  // base_station_snapshot.h
+
 struct CvodeStats {
   long steps = 0;
   long rhs_evals = 0;
@@ -108,6 +110,13 @@ class BaseStation {
   std::int64_t encoderCount() const;
   CvodeStats stats() const;
   const model::base_station::BaseStationPlant& plant() const;
+
+  // The whole state (base_station_snapshot.h). capture() also restarts the
+  // live integrator at that point, so the live station and one restored from
+  // the snapshot continue bit-identically. restore() takes a snapshot of a
+  // station with the same parameters and tolerances.
+  BaseStationSnapshot capture();
+  void restore(const BaseStationSnapshot& snapshot);
 
  private:
   struct Impl;

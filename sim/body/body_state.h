@@ -31,6 +31,7 @@ struct BodyState {
   int links = 0;                               // full links (growth bookkeeping)
   double tip_segment_m = 0.0;                  // growth bookkeeping's tip segment length
   std::array<double, 4> checked_pressures_pa{};  // pressures (body, 3 actuators) at the last frozen-moment check
+  double contact_pressure_pa = 0.0;            // body pressure the contact law was last applied for (ChainBackend)
   std::vector<PieceState> pieces;              // links, then the tip body
   std::vector<BodyKinematics> environment;     // dynamic environment bodies, in insertion order
 };

@@ -47,6 +47,8 @@ class ChainBackend {
   virtual void setGrowthMotor(double speed_mps, double thrust_max_n, double hold_max_n) = 0;
   // Body gauge pressure [Pa], for laws the representation applies itself (contact squeeze, model/squeeze.h).
   virtual void setBodyPressure(double pressure_pa) = 0;
+  // The pressure those laws were last applied for [Pa] (it may lag the last setBodyPressure): part of the state.
+  virtual double contactPressure() const = 0;
   // Tip segment length s [m] measured from the current poses, and the motor force of the last step [N].
   virtual double tipExtension() const = 0;
   virtual double tipThrust() const = 0;

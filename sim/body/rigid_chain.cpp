@@ -107,6 +107,10 @@ std::unique_ptr<btRigidBody> RigidChain::makePiece(const BodyKinematics& k, bool
   return body;
 }
 
+int RigidChain::pieceIndexOf(const btCollisionObject& object) {
+  return object.getUserIndex2() == kVineTag ? object.getUserIndex() : -1;
+}
+
 double RigidChain::contactStiffness() const {
   if (contact_pressure_pa_ <= 0.0) return 0.0;
   return model::linkContactStiffness(contact_pressure_pa_, geometry_.radius_m, geometry_.link_length_m);
@@ -192,6 +196,7 @@ void RigidChain::updateJointEnabled(int joint) {
 
 void RigidChain::build(const BodyState& state) {
   clear();
+  contact_pressure_pa_ = state.contact_pressure_pa;
   const int n = static_cast<int>(state.pieces.size());
   for (int i = 0; i < n; ++i) {
     const PieceState& ps = state.pieces[static_cast<std::size_t>(i)];

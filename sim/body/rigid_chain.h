@@ -78,12 +78,14 @@ class RigidChain final : public ChainBackend {
   bool frozen(int piece) const override { return pieces_[static_cast<std::size_t>(piece)].frozen; }
   void contacts(std::vector<unsigned char>& static_contact, std::vector<unsigned char>& dynamic_contact)
       const override;
+  // The piece index of a collision object that is a vine piece, -1 for anything else (contact reports).
+  static int pieceIndexOf(const btCollisionObject& object);
 
   // Body gauge pressure [Pa] that sets the pieces' contact stiffness (model::linkContactStiffness); updates every
   // piece and the contact points already in the world when it changes. setGrowthMotor calls it with the pressure
   // implied by its hold force (VineBody passes hold = p pi R^2 / 2).
   void setBodyPressure(double pressure_pa) override;
-  double contactPressure() const { return contact_pressure_pa_; }
+  double contactPressure() const override { return contact_pressure_pa_; }
   double contactStiffness() const;  // per piece at the current pressure [N/m]; 0 at p <= 0 (rigid contact)
 
   // Pieces closer than this along the chain never collide with each other.

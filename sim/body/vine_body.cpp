@@ -200,6 +200,7 @@ BodyState VineBody::capture() const {
   s.links = growth_.links();
   s.tip_segment_m = growth_.tipSegmentLength();
   s.checked_pressures_pa = checked_pressures_pa_;
+  s.contact_pressure_pa = chain_.contactPressure();
   for (int i = 0; i <= chain_.links(); ++i) {
     PieceState p;
     p.kinematics = chain_.kinematics(i);

@@ -8,6 +8,7 @@
 #include <variant>
 
 #include "sim/body/physics_world.h"
+#include "sim/run/scenario_state.h"
 
 namespace vine::sim {
 
@@ -26,7 +27,7 @@ const char* runStatusName(RunStatus s) {
 
 struct Scenario::Tracked {
   std::size_t obstacle = 0;     // index into scene.obstacles
-  const btRigidBody* body = nullptr;  // owned by the physics world
+  btRigidBody* body = nullptr;  // owned by the physics world
   btVector3 start_position;
   btVector3 start_up;           // the part's local z in world at the start
   bool knocked_over = false;
@@ -96,7 +97,10 @@ Scenario::Scenario(const scenes::Scene& scene, const ScenarioSettings& settings)
       duration_s_(settings.duration_s > 0.0 ? settings.duration_s : scene.duration_s),
       twin_(std::make_unique<Twin>(twinConfig(scene))),
       meshes_(std::make_unique<Meshes>()) {
-  if (!scene.teleop) throw std::invalid_argument("the scene has no teleop input: give one with --teleop");
+  if (!scene.teleop && !settings.external_operator) {
+    throw std::invalid_argument("the scene has no teleop input: give one with --teleop");
+  }
+  if (!scene.teleop) operator_ = scenes::OperatorState{};
   buildEnvironment();
   buildPassWindows();
   outcomes_.reserve(scene.obstacles.size());
@@ -156,7 +160,7 @@ void Scenario::buildEnvironment() {
       shape->setMargin(std::min(0.002, 0.25 * r));  // Bullet's 4 cm default is link-sized
       const SurfaceProperties surface = surfaceOf(mats.at(b.material), r);
       if (b.isDynamic()) {
-        const btRigidBody* rb = world.addDynamic(std::move(shape), btPose(b.pose), b.mass_kg, surface);
+        btRigidBody* rb = world.addDynamic(std::move(shape), btPose(b.pose), b.mass_kg, surface);
         auto t = std::make_unique<Tracked>();
         t->obstacle = oi;
         t->body = rb;
@@ -223,9 +227,8 @@ RunStatus Scenario::step() {
   if (status_ != RunStatus::Running) return status_;
   const int adc = twin_->controllerConfig().adc_max_count;
   const sim::VineBody& body = twin_->body().body();
-  readings_ = scene_.teleop->sample(
-      twin_->time(), adc,
-      scenes::OperatorView{body.tipPosition(), body.tipDirection(), scene_.robot_base.orientation});
+  const scenes::OperatorView view{body.tipPosition(), body.tipDirection(), scene_.robot_base.orientation};
+  readings_ = operator_ ? scenes::toControllerInput(*operator_, adc, view) : scene_.teleop->sample(twin_->time(), adc, view);
   twin_->step(readings_);
 
   const BaseStationState& s = twin_->station();
@@ -360,6 +363,63 @@ RunStatus Scenario::decide() {
     return scene_.goals.empty() ? RunStatus::Completed : RunStatus::Timeout;
   }
   return RunStatus::Running;
+}
+
+// --- Capture, restore and the operator override (scenario_state.h) ---
+
+ScenarioState Scenario::capture() {
+  ScenarioState s;
+  s.twin = twin_->capture();
+  s.readings = readings_;
+  s.operator_input = operator_;
+  s.outcomes = outcomes_;
+  for (const PassWindow& w : windows_) s.gate_was_past.push_back(w.was_past);
+  for (const auto& t : tracked_) {
+    s.parts.push_back({t->knocked_over, t->displaced, t->body->getActivationState(), t->body->getDeactivationTime()});
+  }
+  s.status = status_;
+  s.max_growth_speed_mps = max_speed_mps_;
+  s.max_slack_m = max_slack_m_;
+  s.buckled = buckled_;
+  s.divergence = divergence_;
+  s.stall_window_start_s = window_start_s_;
+  s.stall_window_start_length_m = window_start_length_m_;
+  s.estop_steps = estop_steps_;
+  return s;
+}
+
+void Scenario::restore(const ScenarioState& s) {
+  if (s.outcomes.size() != outcomes_.size() || s.gate_was_past.size() != windows_.size() ||
+      s.parts.size() != tracked_.size()) {
+    throw std::invalid_argument("the state belongs to a scene with other obstacles than '" + scene_.name + "'");
+  }
+  if (!s.operator_input && !scene_.teleop) {
+    throw std::invalid_argument("the state replays a teleop, and scene '" + scene_.name + "' has none");
+  }
+  twin_->restore(s.twin);
+  readings_ = s.readings;
+  operator_ = s.operator_input;
+  outcomes_ = s.outcomes;
+  for (std::size_t i = 0; i < windows_.size(); ++i) windows_[i].was_past = s.gate_was_past[i];
+  for (std::size_t i = 0; i < tracked_.size(); ++i) {
+    tracked_[i]->knocked_over = s.parts[i].knocked_over;
+    tracked_[i]->displaced = s.parts[i].displaced;
+    tracked_[i]->body->forceActivationState(s.parts[i].activation_state);
+    tracked_[i]->body->setDeactivationTime(s.parts[i].deactivation_time_s);
+  }
+  status_ = s.status;
+  max_speed_mps_ = s.max_growth_speed_mps;
+  max_slack_m_ = s.max_slack_m;
+  buckled_ = s.buckled;
+  divergence_ = s.divergence;
+  window_start_s_ = s.stall_window_start_s;
+  window_start_length_m_ = s.stall_window_start_length_m;
+  estop_steps_ = s.estop_steps;
+}
+
+void Scenario::setOperator(const std::optional<scenes::OperatorState>& controls) {
+  if (!controls && !scene_.teleop) throw std::logic_error("scene '" + scene_.name + "' has no teleop to hand back to");
+  operator_ = controls;
 }
 
 }  // namespace vine::sim

@@ -33,10 +33,15 @@ struct ScenarioSettings {
   double stall_window_s = 8.0;     // no growth for this long while commanded -> stalled
   double stall_min_growth_m = 2e-3;  // "no growth": less than this over the window
   double estop_end_s = 1.0;        // e-stop held this long ends the run
+  // The caller may drive the operator (setOperator) and the scene needs no
+  // teleop; without one the operator's controls start at rest.
+  bool external_operator = false;
 };
 
 enum class RunStatus { Running, Completed, GoalReached, Stalled, Timeout, Estop, Diverged };
 const char* runStatusName(RunStatus s);  // SPEC spelling; "running" for Running
+
+struct ScenarioState;  // scenario_state.h
 
 class Scenario {
  public:
@@ -66,6 +71,20 @@ class Scenario {
   double initialLength() const { return initial_length_m_; }
   std::string divergence() const { return divergence_; }
 
+  // --- Capture, restore and the operator override (scenario_state.h) ---
+  // capture(): the run's whole state (twin, outcomes, stall and e-stop
+  // timers, the operator input in force); like Twin::capture it
+  // re-synchronises the live run, which then continues bit-identically with
+  // any scenario of the same scene restored from it. restore() throws
+  // std::invalid_argument when the state visibly belongs to another scene.
+  ScenarioState capture();
+  void restore(const ScenarioState& state);
+  // The operator's controls from the next step on, instead of the scene's
+  // teleop; nullopt hands the operator back to the teleop (std::logic_error
+  // when the scene has none).
+  void setOperator(const std::optional<scenes::OperatorState>& controls);
+  const std::optional<scenes::OperatorState>& operatorOverride() const { return operator_; }
+
  private:
   struct Tracked;  // one dynamic obstacle part and its start pose
   struct PassWindow;  // where on its gate plane an obstacle counts as passed
@@ -94,6 +113,7 @@ class Scenario {
   double window_start_s_ = 0.0;
   double window_start_length_m_ = 0.0;
   std::int64_t estop_steps_ = 0;
+  std::optional<scenes::OperatorState> operator_;  // set: replaces the teleop
 };
 
 }  // namespace vine::sim

@@ -44,7 +44,7 @@ void Twin::step(const controller::ControllerInput& readings) {
   if (steps_ % steps_per_control_ == 0) {
     controller::ControllerInput in = readings;
     in.encoder_count = station_.encoderCount();
-    command_ = controller_.update(in);
+    command_ = override_.apply(controller_.update(in));
     // The fail-closed solenoid is de-energised by the e-stop (the switch
     // cuts its power), venting all four volumes.
     station_.setCommands({command_.p_cmd_body_pa, command_.p_cmd_act_pa[0], command_.p_cmd_act_pa[1],

@@ -27,8 +27,11 @@
 #include "model/base_station/station_params.h"
 #include "sim/base_station/base_station.h"
 #include "sim/body/vine_sim.h"
+#include "sim/twin/command_override.h"
 
 namespace vine::sim {
+
+struct TwinState;  // twin_state.h
 
 struct TwinConfig {
   VineSimConfig body;                                // robot, gravity, base pose, initial length
@@ -65,6 +68,19 @@ class Twin {
   // Digest of the body's and the base station's state (bit-exact).
   std::uint64_t stateHash();
 
+  // --- Capture, restore and the command override (twin_state.cpp) ---
+  // capture() re-synchronises the live twin from the snapshot (VineSim and
+  // BaseStation::capture), so it and any twin restored from the snapshot
+  // continue bit-identically. restore() takes the state of a twin with the
+  // same configuration and environment; throws std::invalid_argument when it
+  // visibly does not fit (physics step, dynamic body count).
+  TwinState capture();
+  void restore(const TwinState& state);
+  // Channels that bypass the controller from the next control period on
+  // (command_override.h); an empty override hands every channel back.
+  void setCommandOverride(const CommandOverride& command_override) { override_ = command_override; }
+  const CommandOverride& commandOverride() const { return override_; }
+
  private:
   BodyFeedback senseBody() const;
 
@@ -76,6 +92,7 @@ class Twin {
   double h_s_;
   int steps_per_control_;
   std::int64_t steps_ = 0;
+  CommandOverride override_;
 };
 
 }  // namespace vine::sim

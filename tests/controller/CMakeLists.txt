@@ -4,5 +4,6 @@ vinesim_add_test(test_controller
   growth_test.cpp
   joystick_test.cpp
   motor_pi_test.cpp
-  steering_allocation_test.cpp)
+  steering_allocation_test.cpp
+  controller_state_test.cpp)
 target_link_libraries(test_controller PRIVATE vine_controller)

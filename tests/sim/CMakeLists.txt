@@ -2,7 +2,7 @@ vinesim_add_test(test_render render/offscreen_context_test.cpp render/golden_ima
 target_link_libraries(test_render PRIVATE vine_render)
 vinesim_add_test(test_build_info build_info_test.cpp)
 target_link_libraries(test_build_info PRIVATE vine_sim vine_scenes)
-vinesim_add_test(test_twin twin_test.cpp trajectory_csv_test.cpp)
+vinesim_add_test(test_twin twin_test.cpp twin_state_test.cpp trajectory_csv_test.cpp)
 target_link_libraries(test_twin PRIVATE vine_sim)
 vinesim_add_test(test_summary summary_test.cpp)
 target_link_libraries(test_summary PRIVATE vine_sim vine_scenes nlohmann_json::nlohmann_json)

@@ -10,23 +10,14 @@
 #include "controller/config.h"
 #include "model/base_station/station_params.h"
 #include "model/robot_description.h"
+#include "tests/sim/twin_fixture.h"
 
 namespace {
 
 using vine::sim::Twin;
 using vine::sim::TwinConfig;
 
-TwinConfig competitionOnFloor() {
-  TwinConfig c;
-  c.body.robot = vine::model::competitionRobot();
-  c.body.robot.link_length_m = 0.05;  // short runs: coarse links keep the test fast
-  c.body.initial_length_m = 0.3;
-  c.body.base_position_m = {0.0, 0.0, c.body.robot.body_radius_m};
-  c.controller = vine::controller::competitionConfig();
-  c.station = vine::model::base_station::competitionStation();
-  c.physics_step_s = 1e-3;
-  return c;
-}
+using vine::sim::testing::competitionOnFloor;
 
 vine::controller::ControllerInput fullGrowth(int adc) {
   vine::controller::ControllerInput in{};
