@@ -9,6 +9,7 @@ project(vinesim VERSION 0.1.0 LANGUAGES CXX)
 option(VINESIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(VINESIM_BUILD_TESTS "Build the test suite" ON)
 option(VINESIM_BUILD_BENCH "Build the benchmarks in bench/" ON)
+option(VINESIM_BUILD_PYTHON "Build the Python module (build/python/vinesim)" ON)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -24,6 +25,11 @@ if(CCACHE_PROGRAM)
 endif()
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
+# The Python module links the same static libraries as the CLI, so they are
+# built position-independent (cmake/VinesimOptions.cmake keeps calls direct).
+if(VINESIM_BUILD_PYTHON)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
 
 include(cmake/VinesimOptions.cmake)
 include(cmake/Dependencies.cmake)
@@ -32,6 +38,9 @@ add_subdirectory(controller)
 add_subdirectory(model)
 add_subdirectory(scenes)
 add_subdirectory(sim)
+if(VINESIM_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(VINESIM_BUILD_TESTS)
   enable_testing()

@@ -48,3 +48,16 @@ find_package(fmt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
+
+# The Python module (python/) and its benchmark. Debian's interpreter is
+# preferred over whatever `python3` is first on PATH (pyenv, a venv):
+# pybind11, NumPy and pytest come from Debian packages
+# (scripts/install-deps.sh), installed for /usr/bin/python3.
+if(VINESIM_BUILD_PYTHON)
+  if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python 3 REQUIRED COMPONENTS Interpreter Development.Module Development.Embed)
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 2.6 CONFIG REQUIRED)
+endif()

@@ -8,6 +8,12 @@ add_library(vinesim::options ALIAS vinesim_options)
 target_compile_options(vinesim_options INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
   -ffp-contract=off -fno-fast-math)
+# Position-independent code (for the Python module) would otherwise let GCC
+# assume any exported function may be replaced at load time and stop it
+# inlining them; nothing in vinesim is meant to be interposed.
+if(CMAKE_POSITION_INDEPENDENT_CODE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(vinesim_options INTERFACE -fno-semantic-interposition)
+endif()
 if(VINESIM_SANITIZE)
   target_compile_options(vinesim_options INTERFACE
     -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)

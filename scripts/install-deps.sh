@@ -17,6 +17,8 @@ packages=(
   libcli11-dev nlohmann-json3-dev libfmt-dev
   gnuplot-nox                          # figures: plots of a run (scripts/plot_trajectory.sh)
   slurm-wlm munge                      # one-node Slurm for ctest batch.slurm_job_array (docs/batch.md)
+  python3-dev python3-pybind11 python3-numpy   # the Python module (python/, docs/python.md)
+  python3-pytest python3-matplotlib python3-pil   # its test suite (PIL reads PNGs) and examples
 )
 
 missing=()
