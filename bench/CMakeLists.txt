@@ -13,3 +13,4 @@ target_compile_definitions(bench_scenario PRIVATE VINESIM_SOURCE_DIR="${PROJECT_
 include(${CMAKE_CURRENT_SOURCE_DIR}/body.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/base_station.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/render.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/python.cmake OPTIONAL)

@@ -24,6 +24,10 @@ target_include_directories(vinesim_python PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(vinesim_python PRIVATE VINESIM_VERSION="${PROJECT_VERSION}")
 target_link_libraries(vinesim_python PRIVATE vinesim::options vine_sim vine_batch vine_scenes vine_render
   nlohmann_json::nlohmann_json fmt::fmt)
+# The libraries' symbols stay inside the module: calls between them are then
+# direct, as in the CLI, instead of going through the PLT of an exported
+# symbol (measured: bench_python), and they cannot clash with another module's.
+target_link_options(vinesim_python PRIVATE -Wl,--exclude-libs,ALL)
 
 # The pure-Python files, copied next to the extension whenever they change.
 set(VINESIM_PY_FILES __init__.py)
