@@ -94,6 +94,14 @@ def test_bad_batch_input_raises_input_error():
         vinesim.sweep(TINY, runs=[])
 
 
+def test_sweep_reports_progress_unless_quiet(capfd):
+    rows = vinesim.sweep(runs=vinesim.grid(ROBOSOFT, {"duration_s": [0.05, 0.1]}), quiet=False, jobs=1)
+    assert [row["status"] for row in rows] == ["timeout", "timeout"]
+    progress = capfd.readouterr().err.splitlines()
+    assert [line.split()[0] for line in progress] == ["[1/2]", "[2/2]"]
+    assert "sweep/0: timeout" in progress[0]
+
+
 def test_tables_are_dataframes_when_pandas_is_installed(monkeypatch):
     frames = []
     fake = types.ModuleType("pandas")

@@ -15,6 +15,7 @@ def test_restored_state_continues_bit_identically():
     sim.run(until_s=1.0)
     state = sim.capture()
     assert (state.time_s, state.steps) == (1.0, 1000)
+    assert "robosoft2018.yaml" in state.scene and "aim_aperture" in state.scene
     at_capture = sim.state_hash()
     first = sim.run()
     # Back to the captured instant, in the same Simulation ...

@@ -2,7 +2,7 @@
 
 import vinesim
 
-from conftest import ROBOSOFT, cli_run_summary, without_wall_clock
+from conftest import ROBOSOFT, cli_run_summary, run_cli, without_wall_clock
 
 
 def test_summary_equals_the_clis_for_the_same_run(out):
@@ -14,6 +14,10 @@ def test_summary_equals_the_clis_for_the_same_run(out):
     assert sim.status == summary["status"] == "timeout"  # the course has a goal, unmet after 1.5 s
     assert summary["wall_time_s"] > 0.0
     assert sim.summary()["state_hash"] == summary["state_hash"]
+    assert sim.scene == summary["scene"] == "robosoft2018"
+    # The module is the CLI's version.
+    assert summary["vinesim_version"] == vinesim.__version__
+    assert run_cli("--version").stdout.splitlines()[0] == f"vinesim {vinesim.__version__}"
 
 
 def test_step_and_paused_runs_count_physics_steps():
