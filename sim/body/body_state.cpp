@@ -45,7 +45,8 @@ std::uint64_t stateHash(const BodyState& state) {
     h.add(p.rest_time_s);
     h.add(p.joint_force_n);
     h.add(p.joint_torque_nm);
-    h.add(p.frozen_moment_nm);
+    h.add(p.hold_force_n);
+    h.add(p.hold_normal);
   }
   for (const BodyKinematics& k : state.environment) h.add(k);
   return h.value();

@@ -19,8 +19,12 @@ struct BodyKinematics {
 struct PieceState {
   BodyKinematics kinematics;
   bool frozen = false;
-  double rest_time_s = 0.0;                    // time spent at rest in contact (freezing criterion)
-  std::array<double, 3> frozen_moment_nm{};    // net moment on its proximal joint when it froze (wake reference)
+  double rest_time_s = 0.0;                    // active: time at rest in contact (freezing criterion); frozen:
+                                               // time its loads have exceeded its hold (waking criterion)
+  // What held it when it froze (frozen pieces have no contacts with static geometry): sum of mu x normal force
+  // over its static contacts [N], and their mean normal (unit, world, pointing at the piece).
+  double hold_force_n = 0.0;
+  std::array<double, 3> hold_normal{};
   // Load its proximal joint carried in the last step (world, on the proximal body): the joint rows' warm start.
   std::array<double, 3> joint_force_n{};
   std::array<double, 3> joint_torque_nm{};
@@ -30,7 +34,6 @@ struct BodyState {
   std::int64_t steps = 0;
   int links = 0;                               // full links (growth bookkeeping)
   double tip_segment_m = 0.0;                  // growth bookkeeping's tip segment length
-  std::array<double, 4> checked_pressures_pa{};  // pressures (body, 3 actuators) at the last frozen-moment check
   double contact_pressure_pa = 0.0;            // body pressure the contact law was last applied for (ChainBackend)
   std::vector<PieceState> pieces;              // links, then the tip body
   std::vector<BodyKinematics> environment;     // dynamic environment bodies, in insertion order

@@ -10,6 +10,8 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include <vector>
+
 #include "sim/body/body_state.h"
 
 namespace vine::sim {
@@ -28,6 +30,14 @@ struct JointCommand {
 struct JointLoad {
   Eigen::Vector3d force_n = Eigen::Vector3d::Zero();
   Eigen::Vector3d torque_nm = Eigen::Vector3d::Zero();
+};
+
+// A piece's contacts with the environment in the last step.
+struct PieceContact {
+  bool static_contact = false;   // touches static environment geometry
+  bool dynamic_contact = false;  // touched by a dynamic environment body
+  double hold_force_n = 0.0;     // sum over its static contacts of mu x normal force [N]
+  Eigen::Vector3d normal = Eigen::Vector3d::Zero();  // force-weighted mean normal of those contacts (unit, or 0)
 };
 
 class ChainBackend {
@@ -56,9 +66,10 @@ class ChainBackend {
   virtual void spawnLinkAtTip() = 0;
   virtual void setFrozen(int piece, bool frozen) = 0;
   virtual bool frozen(int piece) const = 0;
-  // Per piece: in contact with static environment geometry / touched by a dynamic environment body.
-  virtual void contacts(std::vector<unsigned char>& static_contact, std::vector<unsigned char>& dynamic_contact)
-      const = 0;
+  // Per piece (pieces 0..links()).
+  virtual void contacts(std::vector<PieceContact>& out) const = 0;
+  // World rotation of joint j's mid frame: local joint torques (JointCommand::torque_local_nm) act along its columns.
+  virtual Eigen::Matrix3d jointBasis(int joint) const = 0;
 };
 
 }  // namespace vine::sim

@@ -157,10 +157,17 @@ void RigidChain::setBodyPressure(double pressure_pa) {
 // effectively rigid, and such points get Bullet's rigid contact. Keeping the linear spring there gave a 1 g link on a
 // floor a 4 ms natural period, and at steps of 2-5 ms a body steered on the floor slid 1.8x as far as at 1 ms
 // (its normal impulse, and so its friction, fell short), against 1.0x with rigid one-sided contacts (measured).
-// Opposite sides: two contact normals of the piece more than 120 degrees apart.
+// Opposite sides: two contact normals of the piece, projected onto its cross-section (a squeeze presses the section
+// from the sides; a tip entering a hole meets the edges with normals that point mostly backwards), more than 120
+// degrees apart. A point already pressed in deeper
+// than a rigid contact ever gets (its depth recovers to ~0 within a step) stays compliant until it comes out:
+// switching a squeezed point to rigid when the piece loses its opposite contact would push it out in one step
+// (at 1 ms, 5 mm of depth is 1 m/s), which shook the whole body in the RoboSoft aperture (measured).
 void RigidChain::beforeSolve(btPersistentManifold** manifolds, int count) {
   if (contact_pressure_pa_ <= 0.0) return;
   constexpr double kOppositeCos = -0.5;
+  constexpr double kSqueezedDepthM = 2e-4;
+  constexpr double kMinLateral = 0.1;
   const auto vineOf = [](const btPersistentManifold* pm) -> const btCollisionObject* {
     if (pm->getBody0()->getUserIndex2() == kVineTag) return pm->getBody0();
     if (pm->getBody1()->getUserIndex2() == kVineTag) return pm->getBody1();
@@ -176,8 +183,12 @@ void RigidChain::beforeSolve(btPersistentManifold** manifolds, int count) {
     const std::size_t i = static_cast<std::size_t>(vine->getUserIndex());
     if (i >= pieces_.size()) continue;
     const double sign = vine == pm->getBody0() ? 1.0 : -1.0;  // m_normalWorldOnB points from body 1 to body 0
+    const btVector3 axis = vine->getWorldTransform().getBasis().getColumn(0);
     for (int c = 0; c < pm->getNumContacts(); ++c) {
-      const btVector3 n = sign * pm->getContactPoint(c).m_normalWorldOnB;
+      const btVector3 normal = sign * pm->getContactPoint(c).m_normalWorldOnB;
+      btVector3 n = normal - axis * normal.dot(axis);
+      if (n.length() < kMinLateral) continue;  // a head-on contact does not squeeze the section
+      n.normalize();
       if (first_normal_[i].isZero()) {
         first_normal_[i] = n;
       } else if (n.dot(first_normal_[i]) < kOppositeCos) {
@@ -191,11 +202,11 @@ void RigidChain::beforeSolve(btPersistentManifold** manifolds, int count) {
     const btCollisionObject* vine = vineOf(pm);
     if (vine == nullptr) continue;
     const std::size_t i = static_cast<std::size_t>(vine->getUserIndex());
-    const bool soft = i < pieces_.size() && squeezed_[i] != 0 &&
-                      (vine->getCollisionFlags() & btCollisionObject::CF_HAS_CONTACT_STIFFNESS_DAMPING) != 0;
+    const bool squeezable = i < pieces_.size() &&
+                            (vine->getCollisionFlags() & btCollisionObject::CF_HAS_CONTACT_STIFFNESS_DAMPING) != 0;
     for (int c = 0; c < pm->getNumContacts(); ++c) {
       btManifoldPoint& cp = pm->getContactPoint(c);
-      if (soft) {
+      if (squeezable && (squeezed_[i] != 0 || -cp.getDistance() > kSqueezedDepthM)) {
         cp.m_combinedContactStiffness1 = vine->getContactStiffness();
         cp.m_combinedContactDamping1 = vine->getContactDamping();
         cp.m_contactPointFlags |= BT_CONTACT_FLAG_CONTACT_STIFFNESS_DAMPING;
@@ -362,12 +373,11 @@ void RigidChain::setFrozen(int piece, bool frozen) {
   if (piece + 1 < static_cast<int>(pieces_.size())) updateJointEnabled(piece + 1);
 }
 
-void RigidChain::contacts(std::vector<unsigned char>& static_contact,
-                          std::vector<unsigned char>& dynamic_contact) const {
+void RigidChain::contacts(std::vector<PieceContact>& out) const {
   const std::size_t n = pieces_.size();
-  static_contact.assign(n, 0);
-  dynamic_contact.assign(n, 0);
+  out.assign(n, PieceContact{});
   btDispatcher& d = *world_.world().getDispatcher();
+  const double h = world_.world().getSolverInfo().m_timeStep;
   const int manifolds = d.getNumManifolds();
   for (int m = 0; m < manifolds; ++m) {
     const btPersistentManifold* pm = d.getManifoldByIndexInternal(m);
@@ -379,13 +389,34 @@ void RigidChain::contacts(std::vector<unsigned char>& static_contact,
       if (self->getUserIndex2() != kVineTag || other->getUserIndex2() == kVineTag) continue;
       const std::size_t i = static_cast<std::size_t>(self->getUserIndex());
       if (i >= n) continue;
-      if (other->isStaticObject()) {
-        static_contact[i] = 1;
-      } else {
-        dynamic_contact[i] = 1;
+      PieceContact& c = out[i];
+      if (!other->isStaticObject()) {
+        c.dynamic_contact = true;
+        continue;
+      }
+      c.static_contact = true;
+      const double sign = s == 0 ? 1.0 : -1.0;  // m_normalWorldOnB points from body 1 to body 0
+      for (int k = 0; k < pm->getNumContacts(); ++k) {
+        const btManifoldPoint& cp = pm->getContactPoint(k);
+        const double force = std::max(0.0, static_cast<double>(cp.getAppliedImpulse())) / h;
+        c.hold_force_n += cp.m_combinedFriction * force;
+        const btVector3 nv = sign * force * cp.m_normalWorldOnB;
+        c.normal += Eigen::Vector3d(nv.x(), nv.y(), nv.z());
       }
     }
   }
+  for (PieceContact& c : out) {
+    if (c.normal.norm() > 0.0) c.normal.normalize();
+  }
+}
+
+Eigen::Matrix3d RigidChain::jointBasis(int joint) const {
+  const btMatrix3x3 b = joints_[static_cast<std::size_t>(joint)]->midBasisWorld();
+  Eigen::Matrix3d m;
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) m(r, c) = b[r][c];
+  }
+  return m;
 }
 
 }  // namespace vine::sim

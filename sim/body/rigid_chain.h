@@ -77,8 +77,8 @@ class RigidChain final : public ChainBackend, private ContactModifier {
   void spawnLinkAtTip() override;
   void setFrozen(int piece, bool frozen) override;
   bool frozen(int piece) const override { return pieces_[static_cast<std::size_t>(piece)].frozen; }
-  void contacts(std::vector<unsigned char>& static_contact, std::vector<unsigned char>& dynamic_contact)
-      const override;
+  void contacts(std::vector<PieceContact>& out) const override;
+  Eigen::Matrix3d jointBasis(int joint) const override;
   // The piece index of a collision object that is a vine piece, -1 for anything else (contact reports).
   static int pieceIndexOf(const btCollisionObject& object);
 

@@ -135,56 +135,84 @@ void VineBody::finish(double h_s) {
   for (int k = 0; k < g.links_spawned; ++k) chain_.spawnLinkAtTip();
   const std::size_t pieces = static_cast<std::size_t>(chain_.links() + 1);
   rest_time_s_.resize(pieces, 0.0);
-  frozen_moment_.resize(pieces, Eigen::Vector3d::Zero());
+  hold_force_n_.resize(pieces, 0.0);
+  hold_normal_.resize(pieces, Eigen::Vector3d::Zero());
   if (freeze_.enabled) updateFreezing(h_s);
   ++steps_;
 }
 
-void VineBody::wakeOnPressureChange() {
-  const std::array<double, 4> p = {inputs_.body_pressure_pa, inputs_.actuator_pressure_pa[0],
-                                   inputs_.actuator_pressure_pa[1], inputs_.actuator_pressure_pa[2]};
-  double change = 0.0;
-  for (std::size_t i = 0; i < 4; ++i) change = std::max(change, std::abs(p[i] - checked_pressures_pa_[i]));
-  if (change <= freeze_.pressure_check_pa) return;
-  checked_pressures_pa_ = p;
-  const double tolerance = freeze_.wake_moment_fraction * bending_.wrinklingMoment(inputs_.body_pressure_pa);
-  for (int i = 0; i < chain_.links(); ++i) {
-    if (!chain_.frozen(i)) continue;
-    const Eigen::Vector3d m = netJointMoment(chain_.jointRotation(i), inputs_);
-    if ((m - frozen_moment_[static_cast<std::size_t>(i)]).norm() > tolerance) {
-      chain_.setFrozen(i, false);
-      rest_time_s_[static_cast<std::size_t>(i)] = 0.0;
-    }
+bool VineBody::loadsExceedHold(int i) const {
+  const int n = chain_.links();
+  const auto frozenPiece = [&](int piece) { return piece < 0 || chain_.frozen(piece); };  // -1: the fixed base
+  const BodyKinematics k = chain_.kinematics(i);
+  const Eigen::Vector3d centre = vec(k.position_m);
+  const Eigen::Quaterniond q(k.orientation_xyzw[3], k.orientation_xyzw[0], k.orientation_xyzw[1],
+                             k.orientation_xyzw[2]);
+  const Eigen::Vector3d half = 0.5 * link_length_m_ * (q * Eigen::Vector3d::UnitX());
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();
+  Eigen::Vector3d moment = Eigen::Vector3d::Zero();
+  bool boundary = false;
+  // Joint i (piece i is its B, at its proximal end) and joint i + 1 (piece i is its A, at its distal end). The law's
+  // torque acts +on B and -on A; a joint's carried load (JointLoad) is on A, its reaction on B. A joint between two
+  // static pieces carries no rows, so only its law is counted: what the real joint would carry at that angle.
+  for (int j : {i, i + 1}) {
+    if (j > n) continue;
+    const bool piece_is_b = j == i;
+    const double sign = piece_is_b ? 1.0 : -1.0;
+    moment += sign * chain_.jointBasis(j) * netJointMoment(chain_.jointRotation(j), inputs_);
+    if (frozenPiece(j - 1) && frozenPiece(j)) continue;
+    boundary = true;
+    const JointLoad load = chain_.jointLoad(j);
+    const Eigen::Vector3d f = -sign * load.force_n;
+    force += f;
+    moment += -sign * load.torque_nm + (centre + (piece_is_b ? -half : half) - centre).cross(f);
   }
+  if (!boundary) return false;
+  const std::size_t p = static_cast<std::size_t>(i);
+  const Eigen::Vector3d& normal = hold_normal_[p];
+  const Eigen::Vector3d tangential = force - force.dot(normal) * normal;
+  return tangential.norm() > hold_force_n_[p] ||
+         std::abs(moment.dot(normal)) > 0.25 * hold_force_n_[p] * link_length_m_;
 }
 
 void VineBody::updateFreezing(double h_s) {
-  chain_.contacts(static_contact_, dynamic_contact_);
+  chain_.contacts(contacts_);
   const int n = chain_.links();
   auto speed = [&](int piece) { return vec(chain_.kinematics(piece).linear_velocity_mps).norm(); };
+  // Decide every wake against this step's state first, then wake: waking one piece changes its neighbours' joints.
+  // A frozen piece's timer counts how long its loads have exceeded its hold: a joint that has just been enabled
+  // (its neighbour woke) starts its rows cold, and its first solve is a transient, not a load (waking on it woke
+  // the next piece, and so on down the whole stretch: measured).
+  std::vector<int> wake;
   for (int i = 0; i < n; ++i) {
     if (!chain_.frozen(i)) continue;
-    bool wake = dynamic_contact_[static_cast<std::size_t>(i)] != 0;
+    double& overloaded = rest_time_s_[static_cast<std::size_t>(i)];
+    overloaded = loadsExceedHold(i) ? overloaded + h_s : 0.0;
+    bool w = contacts_[static_cast<std::size_t>(i)].dynamic_contact || overloaded >= freeze_.overload_time_s;
     for (int nb : {i - 1, i + 1}) {
-      if (nb >= 0 && nb <= n && !chain_.frozen(nb) && speed(nb) > freeze_.wake_speed_mps) wake = true;
+      if (nb >= 0 && nb <= n && !chain_.frozen(nb) && speed(nb) > freeze_.wake_speed_mps) w = true;
     }
-    if (wake) {
-      chain_.setFrozen(i, false);
-      rest_time_s_[static_cast<std::size_t>(i)] = 0.0;
-    }
+    if (w) wake.push_back(i);
   }
-  wakeOnPressureChange();
+  for (int i : wake) {
+    chain_.setFrozen(i, false);
+    rest_time_s_[static_cast<std::size_t>(i)] = 0.0;
+  }
   const double length = growth_.grownLength();
   for (int i = 0; i < n; ++i) {
     if (chain_.frozen(i)) continue;
-    double& rest = rest_time_s_[static_cast<std::size_t>(i)];
+    const std::size_t p = static_cast<std::size_t>(i);
+    double& rest = rest_time_s_[p];
     const BodyKinematics k = chain_.kinematics(i);
     const bool far = length - (i + 1) * link_length_m_ >= freeze_.min_distance_from_tip_m;
     const bool still = vec(k.linear_velocity_mps).norm() < freeze_.rest_speed_mps &&
                        vec(k.angular_velocity_radps).norm() < freeze_.rest_angular_speed_radps;
-    rest = (far && still && static_contact_[static_cast<std::size_t>(i)] != 0) ? rest + h_s : 0.0;
+    const PieceContact& c = contacts_[p];
+    rest = (far && still && c.static_contact && c.hold_force_n > 0.0) ? rest + h_s : 0.0;
     if (rest >= freeze_.rest_time_s) {
-      frozen_moment_[static_cast<std::size_t>(i)] = netJointMoment(chain_.jointRotation(i), inputs_);
+      hold_force_n_[p] = c.hold_force_n;
+      hold_normal_[p] = c.normal;
+      rest = 0.0;  // from now on the overload timer
       chain_.setFrozen(i, true);
     }
   }
@@ -201,7 +229,6 @@ BodyState VineBody::capture() const {
   s.steps = steps_;
   s.links = growth_.links();
   s.tip_segment_m = growth_.tipSegmentLength();
-  s.checked_pressures_pa = checked_pressures_pa_;
   s.contact_pressure_pa = chain_.contactPressure();
   for (int i = 0; i <= chain_.links(); ++i) {
     PieceState p;
@@ -209,8 +236,9 @@ BodyState VineBody::capture() const {
     p.frozen = chain_.frozen(i);
     const std::size_t k = static_cast<std::size_t>(i);
     p.rest_time_s = k < rest_time_s_.size() ? rest_time_s_[k] : 0.0;
-    const Eigen::Vector3d m = k < frozen_moment_.size() ? frozen_moment_[k] : Eigen::Vector3d::Zero();
-    p.frozen_moment_nm = {m.x(), m.y(), m.z()};
+    p.hold_force_n = k < hold_force_n_.size() ? hold_force_n_[k] : 0.0;
+    const Eigen::Vector3d nrm = k < hold_normal_.size() ? hold_normal_[k] : Eigen::Vector3d::Zero();
+    p.hold_normal = {nrm.x(), nrm.y(), nrm.z()};
     const JointLoad load = chain_.jointLoad(i);
     p.joint_force_n = {load.force_n.x(), load.force_n.y(), load.force_n.z()};
     p.joint_torque_nm = {load.torque_nm.x(), load.torque_nm.y(), load.torque_nm.z()};
@@ -224,12 +252,13 @@ void VineBody::restore(const BodyState& s) {
   growth_ = model::GrowthKinematics(link_length_m_, s.links * link_length_m_ + s.tip_segment_m);
   if (growth_.links() != s.links) throw std::invalid_argument("BodyState: inconsistent growth bookkeeping");
   steps_ = s.steps;
-  checked_pressures_pa_ = s.checked_pressures_pa;
   rest_time_s_.clear();
-  frozen_moment_.clear();
+  hold_force_n_.clear();
+  hold_normal_.clear();
   for (const PieceState& p : s.pieces) {
     rest_time_s_.push_back(p.rest_time_s);
-    frozen_moment_.push_back(vec(p.frozen_moment_nm));
+    hold_force_n_.push_back(p.hold_force_n);
+    hold_normal_.push_back(vec(p.hold_normal));
   }
   tangent_.clear();
   chain_.build(s);

@@ -38,25 +38,25 @@ struct BodyInputs {
   double tail_tension_n = 0.0;
 };
 
-// Freezing (issue 3): a link far from the tip that has rested in contact with static geometry is made static and
-// its joints to frozen neighbours leave the solver, so the step cost follows the active distal length. It wakes
-// when anything could move it: a dynamic body touches it, an active neighbour moves (a load that reaches the
-// frozen stretch first moves the active link next to it), or the pressures change its joint's net moment.
-// A rule on the force the boundary joint carries (wake when it changes by more than the link's weight from its
-// value at freezing) was tried and dropped: the joint loads of a resting chain on the floor re-balance by more than
-// that whenever a neighbour freezes, so links froze and woke in turn and almost none stayed frozen (measured).
-// Limitation: a frozen stretch is rigid, so a static load that reaches it without moving its active neighbour
-// (e.g. a long stalled body pushing on a wall) cannot buckle it; buckling within min_distance_from_tip_m of the
-// tip is unaffected.
+// Freezing: a link far from the tip that has rested in contact with static geometry is made static and its joints
+// to frozen neighbours leave the solver, so the step cost follows the active distal length. What keeps the real
+// proximal body still is friction, so a frozen piece wakes when the loads reaching it could not be held by what held
+// it when it froze (PieceState::hold_force_n, mu N): at a frozen piece next to an active one, the force its active
+// neighbours' joints put on it (tangential to its contact normal) above mu N, or the moment left unbalanced by the
+// body's law at its two joints plus those joint loads (about the contact normal) above the friction couple
+// mu N l / 4, for longer than overload_time_s. A change of the pressures changes the law at every joint alike, so by itself it wakes nothing. A
+// piece also wakes when a dynamic body touches it, or when an active neighbour moves (a load that moves the
+// boundary first).
+// Limitation: a frozen stretch is rigid behind its boundary piece, so a load that the boundary piece's friction
+// holds but the real body would pass on elastically (its joints bend by load / stiffness) stays at the boundary.
 struct FreezeSettings {
   bool enabled = true;                    // validated by BodySim.FreezingKeepsTipTrajectory
   double min_distance_from_tip_m = 1.5;   // never freeze within this grown length of the tip (> steerable ~1 m)
   double rest_speed_mps = 1e-3;           // "at rest": centre speed below this ...
   double rest_angular_speed_radps = 2e-2;  // ... and angular speed below this ...
   double rest_time_s = 0.2;               // ... for this long, while touching static geometry
-  double wake_speed_mps = 2e-3;           // an active neighbour moving faster than this wakes a frozen link
-  double wake_moment_fraction = 0.05;     // wake when the joint's net moment changes by this x M_w(p)
-  double pressure_check_pa = 50.0;        // re-check frozen joints' moments after pressures change this much
+  double wake_speed_mps = 1e-3;           // an active neighbour moving faster than this wakes a frozen link
+  double overload_time_s = 5e-3;          // loads above the hold for this long wake a frozen link
 };
 
 class VineBody {
@@ -89,7 +89,8 @@ class VineBody {
  private:
   Eigen::Vector3d netJointMoment(const Eigen::Vector3d& rotation, const BodyInputs& in) const;
   void updateFreezing(double h_s);
-  void wakeOnPressureChange();
+  // Whether the loads on frozen piece i, from its active neighbours and the law at its joints, exceed what held it.
+  bool loadsExceedHold(int piece) const;
 
   ChainBackend& chain_;
   model::RobotDescription robot_;
@@ -102,12 +103,11 @@ class VineBody {
   double twist_stiffness_nm_;
   std::int64_t steps_ = 0;
   BodyInputs inputs_;
-  std::array<double, 4> checked_pressures_pa_{};
   std::vector<double> tangent_;  // per joint: implicit bending stiffness estimate [N m^2] (times l: per joint)
   std::vector<double> rest_time_s_;
-  std::vector<Eigen::Vector3d> frozen_moment_;
-  std::vector<unsigned char> static_contact_;
-  std::vector<unsigned char> dynamic_contact_;
+  std::vector<double> hold_force_n_;          // per piece: mu N when it froze [N]
+  std::vector<Eigen::Vector3d> hold_normal_;  // per piece: contact normal when it froze (unit, world)
+  std::vector<PieceContact> contacts_;        // scratch: this step's contacts
 };
 
 }  // namespace vine::sim
