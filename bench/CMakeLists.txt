@@ -13,3 +13,8 @@ target_compile_definitions(bench_scenario PRIVATE VINESIM_SOURCE_DIR="${PROJECT_
 include(${CMAKE_CURRENT_SOURCE_DIR}/body.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/base_station.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/render.cmake OPTIONAL)
+
+# The cost of the step profiler of `vinesim bench` (issue 18), off and on.
+add_executable(bench_profiler profiler_bench.cpp)
+target_link_libraries(bench_profiler PRIVATE vine_sim vine_scenes benchmark::benchmark vinesim::options)
+target_compile_definitions(bench_profiler PRIVATE VINESIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

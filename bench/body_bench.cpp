@@ -1,6 +1,6 @@
 // bench_body: cost of one physics step of the vine body lying on flat ground while it grows, against link count
 // (competition robot, l = 2.5 cm: 400 links = 10 m), with and without freezing; and the same number of bare Bullet
-// capsules joined by btPoint2PointConstraint on the same plane with the same solver settings, built here.
+// capsules joined by btPoint2PointConstraint on the same plane with the same solver settings (sim/profile/bare_chain.h).
 // Arguments: link count, physics step h [us] (1 ms: the scenes' step; 5 and 10 ms: stable since the chain's joint
 // rows are solved as one block, warm_start_solver.h). VineSimConfig's default 30 solver iterations throughout.
 // Counters: link_steps_per_s, real_time_factor (simulated time / CPU time), frozen (links frozen at the end).
@@ -8,12 +8,10 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
-#include <memory>
-#include <vector>
 
 #include "model/robot_description.h"
-#include "sim/body/physics_world.h"
 #include "sim/body/vine_sim.h"
+#include "sim/profile/bare_chain.h"
 
 namespace {
 
@@ -52,41 +50,16 @@ void vineOnFloor(benchmark::State& state, bool freeze) {
 void BM_VineOnFloor(benchmark::State& state) { vineOnFloor(state, false); }
 void BM_VineOnFloorFrozen(benchmark::State& state) { vineOnFloor(state, true); }
 
-// Bare baseline: capsules of the same size and mass, ball joints, no laws, no growth.
+// Bare baseline: capsules of the same size and mass, ball joints, no laws, no growth (sim/profile/bare_chain.h).
 void BM_BareRigidChain(benchmark::State& state) {
   const int links = static_cast<int>(state.range(0));
   const double h = 1e-6 * static_cast<double>(state.range(1));
-  const vine::model::RobotDescription d = vine::model::competitionRobot();
   vine::sim::WorldSettings ws;
   ws.solver_iterations = 30;
-  vine::sim::PhysicsWorld world(ws);
-  vine::sim::SurfaceProperties ground;
-  world.addGroundPlane(0.0, ground);
-  const double l = d.link_length_m;
-  const double R = d.body_radius_m;
-  btCollisionShape* shape = world.ownShape(std::make_unique<btCapsuleShapeX>(R, l));
-  const double m = vine::model::evertedMassPerLength(d) * l;
-  btVector3 inertia;
-  shape->calculateLocalInertia(m, inertia);
-  std::vector<std::unique_ptr<btRigidBody>> bodies;
-  std::vector<std::unique_ptr<btPoint2PointConstraint>> joints;
-  for (int i = 0; i < links; ++i) {
-    btRigidBody::btRigidBodyConstructionInfo ci(m, nullptr, shape, inertia);
-    ci.m_startWorldTransform = btTransform(btQuaternion::getIdentity(), btVector3((i + 0.5) * l, 0, R));
-    bodies.push_back(std::make_unique<btRigidBody>(ci));
-    bodies.back()->forceActivationState(DISABLE_DEACTIVATION);
-    world.world().addRigidBody(bodies.back().get());
-    if (i > 0) {
-      joints.push_back(std::make_unique<btPoint2PointConstraint>(*bodies[bodies.size() - 2], *bodies.back(),
-                                                                 btVector3(0.5 * l, 0, 0), btVector3(-0.5 * l, 0, 0)));
-      world.world().addConstraint(joints.back().get(), true);
-    }
-  }
-  for (int i = 0; i < 500; ++i) world.step(h);
-  for (auto _ : state) world.step(h);
+  vine::sim::BareChain chain(vine::model::competitionRobot(), links, ws);
+  for (int i = 0; i < 500; ++i) chain.step(h);
+  for (auto _ : state) chain.step(h);
   report(state, links, h);
-  for (auto it = joints.rbegin(); it != joints.rend(); ++it) world.world().removeConstraint(it->get());
-  for (auto it = bodies.rbegin(); it != bodies.rend(); ++it) world.world().removeRigidBody(it->get());
 }
 
 }  // namespace

@@ -17,8 +17,9 @@ void PhysicsWorld::createWorld() {
   dispatcher_ = std::make_unique<btCollisionDispatcher>(config_.get());
   broadphase_ = std::make_unique<btDbvtBroadphase>();
   solver_ = std::make_unique<WarmStartSolver>();
-  world_ = std::make_unique<btDiscreteDynamicsWorld>(dispatcher_.get(), broadphase_.get(), solver_.get(),
-                                                     config_.get());
+  world_ = std::make_unique<ProfiledDynamicsWorld>(dispatcher_.get(), broadphase_.get(), solver_.get(),
+                                                   config_.get());
+  setProfiler(profiler_);
   world_->setGravity(btVector3(settings_.gravity_x_mps2, settings_.gravity_y_mps2, settings_.gravity_z_mps2));
   world_->setForceUpdateAllAabbs(false);
   world_->getDispatchInfo().m_deterministicOverlappingPairs = true;
@@ -120,5 +121,11 @@ void PhysicsWorld::setOverlapFilter(btOverlapFilterCallback* filter) {
 }
 
 void PhysicsWorld::step(double h_s) { world_->stepSimulation(h_s, 0); }
+
+void PhysicsWorld::setProfiler(StepProfiler* profiler) {
+  profiler_ = profiler;
+  world_->setProfiler(profiler);
+  solver_->setProfiler(profiler);
+}
 
 }  // namespace vine::sim

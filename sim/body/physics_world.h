@@ -19,6 +19,7 @@
 #include "sim/body/surface.h"
 
 #include "sim/body/warm_start_solver.h"
+#include "sim/profile/profiled_world.h"
 
 #include <memory>
 #include <vector>
@@ -66,6 +67,8 @@ class PhysicsWorld {
   // insertion order (environment first, then whatever the vine re-adds). Bodies keep their poses/velocities.
   void rebuild();
   const WorldSettings& settings() const { return settings_; }
+  // Times the world's and the solver's phases into `profiler` (null: off); kept across rebuild().
+  void setProfiler(StepProfiler* profiler);
 
  private:
   struct EnvironmentObject {
@@ -85,7 +88,8 @@ class PhysicsWorld {
   std::unique_ptr<btCollisionDispatcher> dispatcher_;
   std::unique_ptr<btDbvtBroadphase> broadphase_;
   std::unique_ptr<WarmStartSolver> solver_;
-  std::unique_ptr<btDiscreteDynamicsWorld> world_;
+  std::unique_ptr<ProfiledDynamicsWorld> world_;
+  StepProfiler* profiler_ = nullptr;  // not owned
 };
 
 }  // namespace vine::sim

@@ -77,6 +77,7 @@ struct VineSim::Impl {
   PhysicsWorld world;
   RigidChain chain;
   VineBody body;
+  StepProfiler* profiler = nullptr;
 };
 
 VineSim::VineSim(const VineSimConfig& config) : impl_(std::make_unique<Impl>(config)) {}
@@ -103,9 +104,14 @@ void VineSim::addBox(const Eigen::Vector3d& half_extents_m, const Eigen::Vector3
 }
 
 void VineSim::step(const BodyInputs& inputs, double h_s) {
-  impl_->body.prepare(inputs, h_s);
-  impl_->world.step(h_s);
-  impl_->body.finish(h_s);
+  timePhase(impl_->profiler, Phase::kBodyPrepare, [&] { impl_->body.prepare(inputs, h_s); });
+  timePhase(impl_->profiler, Phase::kBullet, [&] { impl_->world.step(h_s); });
+  timePhase(impl_->profiler, Phase::kGrowthFreezing, [&] { impl_->body.finish(h_s); });
+}
+
+void VineSim::setProfiler(StepProfiler* profiler) {
+  impl_->profiler = profiler;
+  impl_->world.setProfiler(profiler);
 }
 
 BodyState VineSim::capture() {

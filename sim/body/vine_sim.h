@@ -18,6 +18,7 @@
 #include "sim/body/body_state.h"
 #include "sim/body/surface.h"
 #include "sim/body/vine_body.h"
+#include "sim/profile/step_profiler.h"
 
 namespace vine::sim {
 
@@ -52,6 +53,8 @@ class VineSim {
   PhysicsWorld& physicsWorld();
 
   void step(const BodyInputs& inputs, double h_s);
+  // Times the body's and Bullet's phases of step() into `profiler` (null: off; not owned).
+  void setProfiler(StepProfiler* profiler);
 
   BodyState capture();
   void restore(const BodyState& state);

@@ -62,9 +62,15 @@
 
 #include <btBulletDynamicsCommon.h>
 
+#include "sim/profile/step_profiler.h"
+
 namespace vine::sim {
 
 class WarmStartSolver final : public btSequentialImpulseConstraintSolver {
+ public:
+  // Times the chain solve and the PGS iterations into `profiler` (null: off; not owned).
+  void setProfiler(StepProfiler* profiler) { profiler_ = profiler; }
+
  protected:
   btScalar solveGroupCacheFriendlySetup(btCollisionObject** bodies, int num_bodies, btPersistentManifold** manifolds,
                                         int num_manifolds, btTypedConstraint** constraints, int num_constraints,
@@ -129,6 +135,7 @@ class WarmStartSolver final : public btSequentialImpulseConstraintSolver {
   Eigen::MatrixXd delassus_free_;                  // (D + C), motor free
   Eigen::MatrixXd delassus_held_;                  // (D + C), motor row held at its bound
   std::vector<Vector6> tip_dx_;                    // scratch: combined joint impulse increment
+  StepProfiler* profiler_ = nullptr;
 };
 
 }  // namespace vine::sim

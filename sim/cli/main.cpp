@@ -2,6 +2,7 @@
 // CLI11 and dispatches to one function per command. Exit codes follow the
 // SPEC: 0 finished, 1 regression miss, 2 bad input, 3 diverged or internal.
 #include "scenes/build_info.h"
+#include "sim/cli/bench_command.h"
 #include "sim/cli/demo_controller.h"
 #include "sim/cli/regress_command.h"
 #include "sim/cli/render_command.h"
@@ -12,6 +13,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/core.h>
 
+#include <cstdint>
 #include <cstdio>
 #include <exception>
 
@@ -99,6 +101,24 @@ int main(int argc, char** argv) {
   render_cmd->add_flag("--overlay", render.overlay, "Draw time, length, pressures and obstacle states");
   render_cmd->add_flag("--quiet", render.quiet, "Print nothing but errors");
 
+  vine::cli::BenchOptions bench;
+  CLI::App* bench_cmd = app.add_subcommand(
+      "bench", "Step rate of a scene and where the time goes; or --compare two JSON reports");
+  bench_cmd->add_option("scene", bench.scene, "Scene file (YAML)");
+  bench_cmd->add_option("--robot", bench.robot, "Robot preset (competition, archaeology) or robot file");
+  bench_cmd->add_option("--teleop", bench.teleop, "Teleop script (YAML) or recorded log (CSV)");
+  bench_cmd->add_option("--set", bench.sets, "Override a scalar: PATH=VALUE (repeatable)");
+  bench_cmd->add_option("--duration", bench.duration_s, "Simulated time per repeat [s] (default: the scene's)");
+  bench_cmd->add_option("--repeat", bench.repeats, "Runs of the scene; rates are given as min / median / max")
+      ->check(CLI::Range(1, 1000));
+  bench_cmd->add_option("--json", bench.json, "Write the report as JSON (docs/outputs.md)");
+  bench_cmd->add_option("--plot", bench.plot, "Cost-over-time plot (default: out/<scene name>/bench_cost.png)");
+  bench_cmd->add_flag_function("--no-baseline", [&](std::int64_t) { bench.baseline = false; },
+                               "Skip the bare Bullet chain baseline (halves the time on large bodies)");
+  bench_cmd->add_option("--compare", bench.compare, "Print the ratios B / A of two JSON reports: A.json B.json")
+      ->expected(2);
+  bench_cmd->add_flag("--quiet", bench.quiet, "No progress line");
+
   vine::cli::DemoOptions demo;
   CLI::App* demo_cmd = app.add_subcommand(
       "demo-controller", "Run the paper's controller in closed loop on the twin (flat floor, scripted operator)");
@@ -126,6 +146,14 @@ int main(int argc, char** argv) {
     if (*sweep_cmd) return vine::cli::sweepRuns(sweep, VINESIM_VERSION);
     if (*render_cmd) return vine::cli::renderScene(render);
     if (*demo_cmd) return vine::cli::runControllerDemo(demo);
+    if (*bench_cmd) {
+      if (bench.compare.empty() == bench.scene.empty()) {
+        std::fprintf(stderr, "bench:1:1: error: give either a scene or --compare A.json B.json\n");
+        return kExitBadInput;
+      }
+      if (!bench.compare.empty()) return vine::cli::compareBench(bench.compare[0], bench.compare[1]);
+      return vine::cli::benchScene(bench, VINESIM_VERSION, VINESIM_BUILD_TYPE);
+    }
     std::fputs(app.help().c_str(), stdout);
     return 0;
   } catch (const std::exception& e) {

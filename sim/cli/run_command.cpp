@@ -3,6 +3,7 @@
 #include <fmt/core.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <filesystem>
@@ -35,13 +36,10 @@ void printDiagnostics(const std::vector<scenes::Diagnostic>& diags) {
 
 // One line, redrawn in place: simulated time, real-time factor and ETA.
 void drawProgress(double t, double duration, double wall_s) {
-  const double frac = duration > 0.0 ? std::min(1.0, t / duration) : 0.0;
-  constexpr int kWidth = 30;
-  const int filled = static_cast<int>(frac * kWidth);
   const double rtf = wall_s > 0.0 ? t / wall_s : 0.0;
   const double eta = rtf > 0.0 ? (duration - t) / rtf : 0.0;
-  fmt::print(stderr, "\r[{:#<{}}{:.<{}}] {:6.1f}/{:.0f} s  {:5.1f}x real time  ETA {:4.0f} s ", "", filled, "",
-             kWidth - filled, t, duration, rtf, eta);
+  fmt::print(stderr, "\r{} {:6.1f}/{:.0f} s  {:5.1f}x real time  ETA {:4.0f} s ", progressBar(t, duration), t,
+             duration, rtf, eta);
 }
 
 void printObstacleTable(const sim::Scenario& scenario) {
@@ -55,6 +53,13 @@ void printObstacleTable(const sim::Scenario& scenario) {
 }
 
 }  // namespace
+
+std::string progressBar(double done, double total) {
+  const double frac = total > 0.0 ? std::clamp(done / total, 0.0, 1.0) : 0.0;
+  constexpr int kWidth = 30;
+  const int filled = static_cast<int>(frac * kWidth);
+  return fmt::format("[{:#<{}}{:.<{}}]", "", filled, "", kWidth - filled);
+}
 
 std::optional<scenes::Scene> loadSceneForCli(const std::string& scene_path, const std::vector<std::string>& sets,
                                              const std::string& robot, const std::string& teleop) {

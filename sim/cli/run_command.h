@@ -38,4 +38,7 @@ std::unique_ptr<sim::Scenario> makeScenarioForCli(const scenes::Scene& scene, co
                                                   const std::string& scene_path);
 int validateFiles(const std::vector<std::string>& files);
 
+// "[#####.........]": done / total as a bar of 30 characters, for the progress lines on stderr.
+std::string progressBar(double done, double total);
+
 }  // namespace vine::cli

@@ -221,12 +221,15 @@ void Scenario::buildPassWindows() {
 
 RunStatus Scenario::step() {
   if (status_ != RunStatus::Running) return status_;
-  const int adc = twin_->controllerConfig().adc_max_count;
-  const sim::VineBody& body = twin_->body().body();
-  readings_ = scene_.teleop->sample(
-      twin_->time(), adc,
-      scenes::OperatorView{body.tipPosition(), body.tipDirection(), scene_.robot_base.orientation});
+  timePhase(profiler_, Phase::kTeleop, [&] {
+    const int adc = twin_->controllerConfig().adc_max_count;
+    const sim::VineBody& body = twin_->body().body();
+    readings_ = scene_.teleop->sample(
+        twin_->time(), adc,
+        scenes::OperatorView{body.tipPosition(), body.tipDirection(), scene_.robot_base.orientation});
+  });
   twin_->step(readings_);
+  const ScopedPhase checks(profiler_, Phase::kSceneChecks);
 
   const BaseStationState& s = twin_->station();
   const Eigen::Vector3d tip = twin_->body().body().tipPosition();
@@ -248,6 +251,11 @@ RunStatus Scenario::step() {
   updateOutcomes();
   status_ = decide();
   return status_;
+}
+
+void Scenario::setProfiler(StepProfiler* profiler) {
+  profiler_ = profiler;
+  twin_->setProfiler(profiler);
 }
 
 void Scenario::updateOutcomes() {

@@ -24,6 +24,7 @@
 
 #include "scenes/scene.h"
 #include "scenes/scoring.h"
+#include "sim/profile/step_profiler.h"
 #include "sim/twin/twin.h"
 
 namespace vine::sim {
@@ -49,6 +50,8 @@ class Scenario {
 
   // One physics step; returns the status after it (Running while it goes on).
   RunStatus step();
+  // Times the phases of step() into `profiler`, down to Bullet's (null: off; not owned).
+  void setProfiler(StepProfiler* profiler);
   RunStatus status() const { return status_; }
   double duration() const { return duration_s_; }
 
@@ -94,6 +97,7 @@ class Scenario {
   double window_start_s_ = 0.0;
   double window_start_length_m_ = 0.0;
   std::int64_t estop_steps_ = 0;
+  StepProfiler* profiler_ = nullptr;
 };
 
 }  // namespace vine::sim

@@ -42,6 +42,7 @@ Twin::Twin(const TwinConfig& config)
 void Twin::step(const controller::ControllerInput& readings) {
   // 1. Controller at its own period; outputs held in between.
   if (steps_ % steps_per_control_ == 0) {
+    const ScopedPhase timer(profiler_, Phase::kController);
     controller::ControllerInput in = readings;
     in.encoder_count = station_.encoderCount();
     command_ = controller_.update(in);
@@ -53,7 +54,7 @@ void Twin::step(const controller::ControllerInput& readings) {
   }
   // 2. Plant ODE over the step.
   const double t_next = static_cast<double>(steps_ + 1) * h_s_;
-  station_.advance(t_next, feedback_);
+  timePhase(profiler_, Phase::kBaseStation, [&] { station_.advance(t_next, feedback_); });
   // 3. Growth and actuator loads.
   const BaseStationState& s = station_.state();
   BodyInputs inputs;
@@ -64,8 +65,13 @@ void Twin::step(const controller::ControllerInput& readings) {
   // 4. Bullet.
   body_.step(inputs, h_s_);
   // 5. Sensors.
-  feedback_ = senseBody();
+  timePhase(profiler_, Phase::kFeedback, [&] { feedback_ = senseBody(); });
   ++steps_;
+}
+
+void Twin::setProfiler(StepProfiler* profiler) {
+  profiler_ = profiler;
+  body_.setProfiler(profiler);
 }
 
 BodyFeedback Twin::senseBody() const {

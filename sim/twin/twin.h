@@ -27,6 +27,7 @@
 #include "model/base_station/station_params.h"
 #include "sim/base_station/base_station.h"
 #include "sim/body/vine_sim.h"
+#include "sim/profile/step_profiler.h"
 
 namespace vine::sim {
 
@@ -51,6 +52,8 @@ class Twin {
   // of the step (knob, slider, switch, joystick, e-stop); its encoder_count
   // is ignored: the twin supplies the sensed count.
   void step(const controller::ControllerInput& readings);
+  // Times the phases of step() into `profiler`, down to Bullet's (null: off; not owned).
+  void setProfiler(StepProfiler* profiler);
 
   double time() const { return static_cast<double>(steps_) * h_s_; }
   std::int64_t steps() const { return steps_; }
@@ -76,6 +79,7 @@ class Twin {
   double h_s_;
   int steps_per_control_;
   std::int64_t steps_ = 0;
+  StepProfiler* profiler_ = nullptr;
 };
 
 }  // namespace vine::sim

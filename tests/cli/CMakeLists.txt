@@ -47,3 +47,14 @@ add_test(NAME cli.render_video_without_ffmpeg
                  ${CMAKE_CURRENT_BINARY_DIR}/frames/frame_00001.png
                  /usr/bin/env PATH=/nonexistent ${VINESIM} render ${PROJECT_SOURCE_DIR}/scenes/robosoft2018.yaml --fps 5 --duration 0.2
                  --size 64x36 --quiet --video ${CMAKE_CURRENT_BINARY_DIR}/v.mp4 --out ${CMAKE_CURRENT_BINARY_DIR}/frames)
+# vinesim bench (issue 18): hash as `run`'s, JSON valid against docs/bench_report.schema.json, plot, --compare.
+add_test(NAME cli.bench_json_matches_schema
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/bench_report.sh ${VINESIM} ${PROJECT_SOURCE_DIR}/scenes/robosoft2018.yaml
+                 ${CMAKE_CURRENT_BINARY_DIR}/bench ${PROJECT_SOURCE_DIR}/docs/bench_report.schema.json
+                 ${PROJECT_SOURCE_DIR}/docs/outputs.md
+                 ${PROJECT_SOURCE_DIR}/tests/sim/data/bench_a.json ${PROJECT_SOURCE_DIR}/tests/sim/data/bench_b.json)
+add_test(NAME cli.bench_needs_scene_or_compare
+         COMMAND sh ${EXPECT} 2 "bench:1:1: error: give either a scene or --compare" "" ${VINESIM} bench)
+add_test(NAME cli.bench_compare_bad_file_is_bad_input
+         COMMAND sh ${EXPECT} 2 "bench_not_json.json:3:" "" ${VINESIM} bench --compare
+                 ${PROJECT_SOURCE_DIR}/tests/sim/data/bench_a.json ${PROJECT_SOURCE_DIR}/tests/sim/data/bench_not_json.json)
