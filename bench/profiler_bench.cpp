@@ -3,9 +3,9 @@
 //    (the pointer is hidden from the optimiser, so the test is really made); a step passes ~2 x solver iterations
 //    + ~30 sites (about 90 at 30 iterations), so their sum per step is the whole cost of the hooks when off.
 //  * On: BM_ScopedPhaseOn (two clock reads) and BM_LapOn (one) per site; and BM_ProfilerOnOverOff, the first
-//    seconds of the RoboSoft course run by runBench with the profiler handed down and without (the step totals
-//    are measured in both), alternated within each iteration so that the machine's load hits both alike.
-//    Counter on_over_off: thread CPU time with / without. Target: < 1.02.
+//    seconds of the RoboSoft course stepped with the profiler and without, in lockstep (below).
+//    Counters: on_over_off (thread CPU time with / without; target < 1.02), off_us_per_step,
+//    overhead_us_per_step.
 #include <benchmark/benchmark.h>
 #include <time.h>
 
@@ -13,7 +13,7 @@
 
 #include "scenes/scene_loader.h"
 #include "sim/profile/step_profiler.h"
-#include "sim/run/bench_run.h"
+#include "sim/run/scenario.h"
 
 namespace {
 
@@ -36,7 +36,7 @@ void BM_ScopedPhaseOff(benchmark::State& state) {
 void BM_LapOff(benchmark::State& state) {
   StepProfiler* p = hidden(nullptr);
   for (auto _ : state) {
-    vine::sim::lap(p, Phase::kPgsIterations);
+    vine::sim::sampledLap(p, Phase::kPgsIterations);
     benchmark::ClobberMemory();
   }
 }
@@ -54,8 +54,9 @@ void BM_ScopedPhaseOn(benchmark::State& state) {
 void BM_LapOn(benchmark::State& state) {
   StepProfiler profiler;
   StepProfiler* p = hidden(&profiler);
+  p->beginStep();  // the first step is sampled
   p->startLap();
-  for (auto _ : state) vine::sim::lap(p, Phase::kPgsIterations);
+  for (auto _ : state) vine::sim::sampledLap(p, Phase::kPgsIterations);
   benchmark::DoNotOptimize(profiler.phases());
 }
 
@@ -65,35 +66,46 @@ double threadCpuSeconds() {
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
-// Argument: simulated seconds of the course per run.
+// Argument: simulated seconds of the course. Two scenarios of the course step in lockstep, in alternating chunks
+// of kChunk steps, each chunk timed in thread CPU time: one with the profiler handed down and its step clock
+// around every step (as runBench does), one stepped bare (as `vinesim run` does). Both do the same work (the
+// same deterministic run), and the machine's load falls on both alike.
 void BM_ProfilerOnOverOff(benchmark::State& state) {
+  constexpr int kChunk = 50;
   auto loaded = vine::scenes::loadScene(std::string(VINESIM_SOURCE_DIR) + "/scenes/robosoft2018.yaml");
   if (!loaded.ok()) {
     state.SkipWithError("cannot load scenes/robosoft2018.yaml");
     return;
   }
-  vine::sim::BenchSettings settings;
+  vine::sim::ScenarioSettings settings;
   settings.duration_s = static_cast<double>(state.range(0));
-  settings.baseline = false;
   double on_s = 0.0;
   double off_s = 0.0;
-  std::uint64_t hash_on = 0;
-  std::uint64_t hash_off = 0;
-  bool on_first = false;
+  std::int64_t steps = 0;
   for (auto _ : state) {
-    for (int k = 0; k < 2; ++k) {
-      settings.profile = (k == 0) == on_first;
-      const double start = threadCpuSeconds();
-      const vine::sim::BenchResult r = vine::sim::runBench(*loaded.value, settings);
-      (settings.profile ? on_s : off_s) += threadCpuSeconds() - start;
-      (settings.profile ? hash_on : hash_off) = r.repeats.front().state_hash;
+    vine::sim::Scenario on(*loaded.value, settings);
+    vine::sim::Scenario off(*loaded.value, settings);
+    StepProfiler profiler;
+    on.setProfiler(&profiler);
+    bool running = true;
+    while (running) {
+      double start = threadCpuSeconds();
+      for (int i = 0; i < kChunk && running; ++i) {
+        profiler.beginStep();
+        running = on.step() == vine::sim::RunStatus::Running;
+        profiler.endStep();
+      }
+      on_s += threadCpuSeconds() - start;
+      start = threadCpuSeconds();
+      for (int i = 0; i < kChunk && off.status() == vine::sim::RunStatus::Running; ++i) off.step();
+      off_s += threadCpuSeconds() - start;
     }
-    on_first = !on_first;
+    steps += on.twin().steps();
+    if (on.twin().stateHash() != off.twin().stateHash()) state.SkipWithError("the profiler changed the state hash");
   }
-  if (hash_on != hash_off) state.SkipWithError("the profiler changed the state hash");
   state.counters["on_over_off"] = on_s / off_s;
-  state.counters["off_cpu_s"] = off_s / static_cast<double>(state.iterations());
-  state.counters["on_cpu_s"] = on_s / static_cast<double>(state.iterations());
+  state.counters["off_us_per_step"] = 1e6 * off_s / static_cast<double>(steps);
+  state.counters["overhead_us_per_step"] = 1e6 * (on_s - off_s) / static_cast<double>(steps);
 }
 
 }  // namespace
@@ -102,6 +114,6 @@ BENCHMARK(BM_ScopedPhaseOff);
 BENCHMARK(BM_LapOff);
 BENCHMARK(BM_ScopedPhaseOn);
 BENCHMARK(BM_LapOn);
-BENCHMARK(BM_ProfilerOnOverOff)->Arg(5)->Iterations(6)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ProfilerOnOverOff)->Arg(5)->Iterations(3)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

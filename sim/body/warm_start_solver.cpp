@@ -107,10 +107,10 @@ btScalar WarmStartSolver::solveGroupCacheFriendlySetup(btCollisionObject** bodie
     a.internalApplyImpulse(row.m_contactNormal1 * a.internalGetInvMass(), row.m_angularComponentA, impulse);
     b.internalApplyImpulse(row.m_contactNormal2 * b.internalGetInvMass(), row.m_angularComponentB, impulse);
   }
-  startLap(profiler_);
+  startSampledLap(profiler_);
   buildChainBlock();
   buildTipContacts();
-  lap(profiler_, Phase::kChainSolve);
+  sampledLap(profiler_, Phase::kChainSolve);
   return r;
 }
 
@@ -386,10 +386,10 @@ btScalar WarmStartSolver::solveSingleIteration(int iteration, btCollisionObject*
                                                btPersistentManifold** manifolds, int num_manifolds,
                                                btTypedConstraint** constraints, int num_constraints,
                                                const btContactSolverInfo& info, btIDebugDraw* debug) {
-  lap(profiler_, Phase::kPgsIterations);  // the previous iteration's sweep (or the split-impulse pass before the first)
+  sampledLap(profiler_, Phase::kPgsIterations);  // the previous sweep (or the split-impulse pass)
   solveChainBlock();
   solveTipContacts();
-  lap(profiler_, Phase::kChainSolve);
+  sampledLap(profiler_, Phase::kChainSolve);
   return btSequentialImpulseConstraintSolver::solveSingleIteration(iteration, bodies, num_bodies, manifolds,
                                                                    num_manifolds, constraints, num_constraints, info,
                                                                    debug);
@@ -397,7 +397,7 @@ btScalar WarmStartSolver::solveSingleIteration(int iteration, btCollisionObject*
 
 btScalar WarmStartSolver::solveGroupCacheFriendlyFinish(btCollisionObject** bodies, int num_bodies,
                                                         const btContactSolverInfo& info) {
-  lap(profiler_, Phase::kPgsIterations);  // the last iteration's sweep
+  sampledLap(profiler_, Phase::kPgsIterations);  // the last iteration's sweep
   const VineJoint* previous = nullptr;
   int row_index = 0;
   for (int i = 0; i < m_tmpSolverNonContactConstraintPool.size(); ++i) {

@@ -8,12 +8,16 @@
 // to the step total measured around the whole step; a child is measured inside its parent, and what a parent
 // spends outside its measured children is reported as that parent's remainder by the caller.
 // Two ways to measure: ScopedPhase / timePhase (one clock read at each end), and laps (startLap, then lap(p)
-// gives p the time since the previous mark: one clock read per boundary), used where a phase boundary is
-// crossed many times per step (the solver's iterations).
+// gives p the time since the previous mark: one clock read per boundary).
+// Sampled phases: the split of the solver into its chain solve and its PGS iterations crosses a boundary twice
+// per solver iteration (60 clock reads a step at 30 iterations, more than all the other phases together), so it
+// is measured on every kSampledEvery-th step only (sampledLap), and endStep() scales those steps' values by
+// kSampledEvery: sums over many steps estimate the true sums without bias, a single step's values do not.
+// The solver itself, and every other phase, is measured on every step.
 //
-// State: the current step's accumulators only; the caller reads them after endStep() and clears them with
-// beginStep(). Units: nanoseconds (integers, so sums do not depend on order). Not thread-safe: one profiler
-// per stepping thread.
+// State: the current step's accumulators and the step count (which steps are sampled); the caller reads the
+// accumulators after endStep() and clears them with beginStep(). Units: nanoseconds (integers, so sums do not
+// depend on order). Not thread-safe: one profiler per stepping thread.
 #pragma once
 
 #include <array>
@@ -32,8 +36,10 @@ enum class Phase : std::uint8_t {
   kBroadPhase,      //   AABB update and overlapping-pair search (child of kBullet)
   kNarrowPhase,     //   contact generation for the overlapping pairs (child of kBullet)
   kSolver,          //   constraint solver (child of kBullet)
-  kChainSolve,      //     block factorisation and solves of the chain's joint rows and tip contacts (child of kSolver)
-  kPgsIterations,   //     Bullet's PGS sweeps over the remaining rows, split impulse included (child of kSolver)
+  kChainSolve,      //     block factorisation and solves of the chain's joint rows and tip contacts (child of
+                    //     kSolver; sampled)
+  kPgsIterations,   //     Bullet's PGS sweeps over the remaining rows, split impulse included (child of kSolver;
+                    //     sampled)
   kIntegration,     //   motion prediction and transform integration (child of kBullet)
   kGrowthFreezing,  // growth bookkeeping, link spawning, freezing and waking
   kFeedback,        // body sensors read for the next plant step (turning angle, tip load)
@@ -53,13 +59,28 @@ class StepProfiler {
   using Clock = std::chrono::steady_clock;
   using Nanoseconds = std::array<std::int64_t, kPhaseCount>;
 
+  // Steps of which the sampled phases are measured: 1 in kSampledEvery (prime, so that it does not beat with
+  // the control or log periods, which are multiples of 10 steps).
+  static constexpr std::int64_t kSampledEvery = 7;
+  static constexpr bool isSampled(Phase p) { return p == Phase::kChainSolve || p == Phase::kPgsIterations; }
+
   // Clears the accumulators and starts the step's clock.
   void beginStep() {
     phases_.fill(0);
+    sampling_ = steps_ % kSampledEvery == 0;
+    ++steps_;
     step_start_ = Clock::now();
   }
-  // Stops the step's clock: total() is the step's wall time from beginStep().
-  void endStep() { total_ns_ = ns(Clock::now() - step_start_); }
+  // Stops the step's clock: total() is the step's wall time from beginStep(); scales the sampled phases.
+  void endStep() {
+    total_ns_ = ns(Clock::now() - step_start_);
+    if (!sampling_) return;
+    for (std::size_t p = 0; p < kPhaseCount; ++p) {
+      if (isSampled(static_cast<Phase>(p))) phases_[p] *= kSampledEvery;
+    }
+  }
+  // True on the steps whose sampled phases are measured.
+  bool sampling() const { return sampling_; }
 
   void add(Phase p, Clock::duration d) { phases_[index(p)] += ns(d); }
   void startLap() { lap_ = Clock::now(); }
@@ -77,6 +98,8 @@ class StepProfiler {
 
   Nanoseconds phases_{};
   std::int64_t total_ns_ = 0;
+  std::int64_t steps_ = 0;
+  bool sampling_ = false;
   Clock::time_point step_start_{};
   Clock::time_point lap_{};
 };
@@ -106,12 +129,12 @@ void timePhase(StepProfiler* profiler, Phase phase, F&& f) {
   f();
 }
 
-// Lap marks through a possibly null profiler.
-inline void startLap(StepProfiler* profiler) {
-  if (profiler != nullptr) profiler->startLap();
+// Lap marks of the sampled phases through a possibly null profiler: only on the sampled steps.
+inline void startSampledLap(StepProfiler* profiler) {
+  if (profiler != nullptr && profiler->sampling()) profiler->startLap();
 }
-inline void lap(StepProfiler* profiler, Phase phase) {
-  if (profiler != nullptr) profiler->lap(phase);
+inline void sampledLap(StepProfiler* profiler, Phase phase) {
+  if (profiler != nullptr && profiler->sampling()) profiler->lap(phase);
 }
 
 }  // namespace vine::sim
