@@ -14,6 +14,7 @@
 
 #include "scenes/diagnostic.h"
 #include "sim/cli/run_command.h"
+#include "sim/render/png_writer.h"
 #include "sim/render/video.h"
 #include "sim/run/bench_report.h"
 #include "sim/run/bench_run.h"
@@ -163,9 +164,6 @@ void drawPlot(const sim::BenchSummary& s, const std::string& scene_name, double 
     fmt::print(stderr, "vinesim: warning: gnuplot not found on PATH: install gnuplot-nox to draw {}\n", png);
     return;
   }
-  std::error_code ec;
-  const std::filesystem::path parent = std::filesystem::path(png).parent_path();
-  if (!parent.empty()) std::filesystem::create_directories(parent, ec);
   FILE* gp = ::popen("gnuplot", "w");
   if (gp == nullptr) {
     fmt::print(stderr, "vinesim: warning: cannot start gnuplot: {} not drawn\n", png);
@@ -231,6 +229,20 @@ int benchScene(const BenchOptions& options, const std::string& vinesim_version, 
     fmt::print(stderr, "--repeat:1:1: error: repeat must be >= 1\n");
     return kExitBadInput;
   }
+  // Outputs checked before the run, so that a long bench does not end in an unwritable path.
+  const std::string png = options.plot.empty() ? "out/" + scene.name + "/bench_cost.png" : options.plot;
+  for (const std::string& out : {options.json, png}) {
+    if (out.empty()) continue;
+    try {
+      if (out == png && std::filesystem::path(png).has_parent_path()) {
+        std::filesystem::create_directories(std::filesystem::path(png).parent_path());
+      }
+      render::checkWritablePath(out);
+    } catch (const std::exception& e) {
+      fmt::print(stderr, "{}:1:1: error: {}\n", out, e.what());
+      return kExitBadInput;
+    }
+  }
   sim::BenchSettings settings;
   settings.duration_s = options.duration_s;
   settings.repeats = options.repeats;
@@ -269,7 +281,6 @@ int benchScene(const BenchOptions& options, const std::string& vinesim_version, 
   printCost(summary);
   printMachine(machine);
 
-  const std::string png = options.plot.empty() ? "out/" + scene.name + "/bench_cost.png" : options.plot;
   drawPlot(summary, scene.name, result.physics_step_s, result.repeats.size(), png);
   if (!options.json.empty()) {
     try {

@@ -58,3 +58,6 @@ add_test(NAME cli.bench_needs_scene_or_compare
 add_test(NAME cli.bench_compare_bad_file_is_bad_input
          COMMAND sh ${EXPECT} 2 "bench_not_json.json:3:" "" ${VINESIM} bench --compare
                  ${PROJECT_SOURCE_DIR}/tests/sim/data/bench_a.json ${PROJECT_SOURCE_DIR}/tests/sim/data/bench_not_json.json)
+add_test(NAME cli.bench_unwritable_json_is_bad_input
+         COMMAND sh ${EXPECT} 2 "cannot write" "" ${VINESIM} bench ${PROJECT_SOURCE_DIR}/scenes/robosoft2018.yaml
+                 --duration 0.1 --json /proc/vinesim-no/report.json)
