@@ -11,9 +11,9 @@
 // gives p the time since the previous mark: one clock read per boundary).
 // Sampled phases: the split of the solver into its chain solve and its PGS iterations crosses a boundary twice
 // per solver iteration (60 clock reads a step at 30 iterations, more than all the other phases together), so it
-// is measured on every kSampledEvery-th step only (sampledLap), and endStep() scales those steps' values by
-// kSampledEvery: sums over many steps estimate the true sums without bias, a single step's values do not.
-// The solver itself, and every other phase, is measured on every step.
+// is measured on every kSampledEvery-th step only (sampledLap; sampling() tells which). The caller turns the
+// sampled steps' split into an estimate for all steps (bench_run.h, estimatedPhases). The solver itself, and
+// every other phase, is measured on every step.
 //
 // State: the current step's accumulators and the step count (which steps are sampled); the caller reads the
 // accumulators after endStep() and clears them with beginStep(). Units: nanoseconds (integers, so sums do not
@@ -38,8 +38,8 @@ enum class Phase : std::uint8_t {
   kSolver,          //   constraint solver (child of kBullet)
   kChainSolve,      //     block factorisation and solves of the chain's joint rows and tip contacts (child of
                     //     kSolver; sampled)
-  kPgsIterations,   //     Bullet's PGS sweeps over the remaining rows, split impulse included (child of kSolver;
-                    //     sampled)
+  kPgsIterations,   //     Bullet's PGS sweeps over the remaining rows and the friction-cone projection after each,
+                    //     split impulse included (child of kSolver; sampled)
   kIntegration,     //   motion prediction and transform integration (child of kBullet)
   kGrowthFreezing,  // growth bookkeeping, link spawning, freezing and waking
   kFeedback,        // body sensors read for the next plant step (turning angle, tip load)
@@ -62,7 +62,6 @@ class StepProfiler {
   // Steps of which the sampled phases are measured: 1 in kSampledEvery (prime, so that it does not beat with
   // the control or log periods, which are multiples of 10 steps).
   static constexpr std::int64_t kSampledEvery = 7;
-  static constexpr bool isSampled(Phase p) { return p == Phase::kChainSolve || p == Phase::kPgsIterations; }
 
   // Clears the accumulators and starts the step's clock.
   void beginStep() {
@@ -71,14 +70,8 @@ class StepProfiler {
     ++steps_;
     step_start_ = Clock::now();
   }
-  // Stops the step's clock: total() is the step's wall time from beginStep(); scales the sampled phases.
-  void endStep() {
-    total_ns_ = ns(Clock::now() - step_start_);
-    if (!sampling_) return;
-    for (std::size_t p = 0; p < kPhaseCount; ++p) {
-      if (isSampled(static_cast<Phase>(p))) phases_[p] *= kSampledEvery;
-    }
-  }
+  // Stops the step's clock: total() is the step's wall time from beginStep().
+  void endStep() { total_ns_ = ns(Clock::now() - step_start_); }
   // True on the steps whose sampled phases are measured.
   bool sampling() const { return sampling_; }
 

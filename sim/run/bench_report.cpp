@@ -148,7 +148,7 @@ Spread spreadOf(std::vector<double> values) {
 BenchSummary summarize(const BenchResult& result) {
   BenchSummary s;
   std::vector<double> rtf, rtf_cpu, sps, active, frozen, base, body_ratio, step_ratio, step_ratio_cpu;
-  PhaseSeconds phase_s{};
+  PhaseSums phase_sums;
   double wall_s = 0.0;
   double sim_end_s = 0.0;
   std::int64_t steps = 0;
@@ -162,7 +162,7 @@ BenchSummary summarize(const BenchResult& result) {
       frozen.push_back(r.frozen_link_steps / r.wall_time_s);
     }
     if (r.cpu_time_s > 0.0) rtf_cpu.push_back(r.sim_time_s / r.cpu_time_s);
-    for (std::size_t p = 0; p < kPhaseCount; ++p) phase_s[p] += r.phase_s[p];
+    add(phase_sums, r.phases);
     wall_s += r.wall_time_s;
     steps += r.steps;
     cvode_steps += r.cvode_steps;
@@ -172,8 +172,8 @@ BenchSummary summarize(const BenchResult& result) {
       const auto n = static_cast<double>(r.steps);
       const double bare = r.baseline_wall_time_s / n;
       base.push_back(bare);
-      const double body = r.phase_s[index(Phase::kBodyPrepare)] + r.phase_s[index(Phase::kBullet)] +
-                          r.phase_s[index(Phase::kGrowthFreezing)];
+      const PhaseSeconds& m = r.phases.measured_s;
+      const double body = m[index(Phase::kBodyPrepare)] + m[index(Phase::kBullet)] + m[index(Phase::kGrowthFreezing)];
       if (body > 0.0) body_ratio.push_back(body / n / bare);
       step_ratio.push_back(r.wall_time_s / n / bare);
       if (r.baseline_cpu_time_s > 0.0) step_ratio_cpu.push_back(r.cpu_time_s / r.baseline_cpu_time_s);
@@ -193,6 +193,7 @@ BenchSummary summarize(const BenchResult& result) {
   if (steps > 0) {
     const auto n = static_cast<double>(steps);
     s.step_s = wall_s / n;
+    const PhaseSeconds phase_s = estimatedPhases(phase_sums);
     PhaseSeconds per_step{};
     for (std::size_t p = 0; p < kPhaseCount; ++p) per_step[p] = phase_s[p] / n;
     phaseRows(kPhaseCount, 0, per_step, s.step_s, s.phases);
@@ -209,7 +210,8 @@ BenchSummary summarize(const BenchResult& result) {
     row.t_start_s = b.t_start_s;
     row.t_end_s = std::min(b.t_end_s, sim_end_s);
     row.wall_per_sim_s = b.wall_s / sim;
-    for (std::size_t p = 0; p < kPhaseCount; ++p) row.phase_per_sim_s[p] = b.phase_s[p] / sim;
+    const PhaseSeconds phase_s = estimatedPhases(b.phases);
+    for (std::size_t p = 0; p < kPhaseCount; ++p) row.phase_per_sim_s[p] = phase_s[p] / sim;
     row.max_active_links = b.max_active_links;
     row.max_frozen_links = b.max_frozen_links;
     s.cost.push_back(row);

@@ -53,6 +53,24 @@ Timed timeBareChain(const scenes::Scene& scene, const WorldSettings& world, int 
 
 }  // namespace
 
+void add(PhaseSums& sums, const StepProfiler& profiler) {
+  for (std::size_t p = 0; p < kPhaseCount; ++p) sums.measured_s[p] += seconds(profiler.phases()[p]);
+  if (profiler.sampling()) sums.sampled_solver_s += seconds(profiler.phases()[index(Phase::kSolver)]);
+}
+
+void add(PhaseSums& sums, const PhaseSums& more) {
+  for (std::size_t p = 0; p < kPhaseCount; ++p) sums.measured_s[p] += more.measured_s[p];
+  sums.sampled_solver_s += more.sampled_solver_s;
+}
+
+PhaseSeconds estimatedPhases(const PhaseSums& sums) {
+  PhaseSeconds out = sums.measured_s;
+  const double scale =
+      sums.sampled_solver_s > 0.0 ? sums.measured_s[index(Phase::kSolver)] / sums.sampled_solver_s : 0.0;
+  for (Phase p : {Phase::kChainSolve, Phase::kPgsIterations}) out[index(p)] *= scale;
+  return out;
+}
+
 double bucketWidth(double duration_s, double h_s) {
   const double width = duration_s >= 10.0 ? 1.0 : duration_s / 10.0;
   return static_cast<double>(std::max(1L, std::lround(width / h_s))) * h_s;
@@ -93,7 +111,7 @@ BenchResult runBench(const scenes::Scene& scene, const BenchSettings& settings, 
         const int frozen = body.frozenLinks();
         const int active = body.links() - frozen;
         rep.wall_time_s += seconds(profiler.total());
-        for (std::size_t p = 0; p < kPhaseCount; ++p) rep.phase_s[p] += seconds(profiler.phases()[p]);
+        add(rep.phases, profiler);
         rep.active_link_steps += active;
         rep.frozen_link_steps += frozen;
         rep.max_active_links = std::max(rep.max_active_links, active);
@@ -106,7 +124,7 @@ BenchResult runBench(const scenes::Scene& scene, const BenchSettings& settings, 
         }
         CostBucket& bucket = result.buckets[b];
         bucket.wall_s += seconds(profiler.total());
-        for (std::size_t p = 0; p < kPhaseCount; ++p) bucket.phase_s[p] += seconds(profiler.phases()[p]);
+        add(bucket.phases, profiler);
         bucket.max_active_links = std::max(bucket.max_active_links, active);
         bucket.max_frozen_links = std::max(bucket.max_frozen_links, frozen);
         ++bucket.steps;

@@ -31,12 +31,25 @@ struct BenchSettings {
 
 using PhaseSeconds = std::array<double, kPhaseCount>;  // wall time per phase [s]
 
+// Sums of the phases over some steps, with the sampled phases (the solver's chain solve and PGS iterations,
+// step_profiler.h) summed over the sampled steps only, and the solver's time on those steps.
+struct PhaseSums {
+  PhaseSeconds measured_s{};      // [s]
+  double sampled_solver_s = 0.0;  // the solver on the sampled steps [s]
+};
+void add(PhaseSums& sums, const StepProfiler& profiler);  // the profiler's last step
+void add(PhaseSums& sums, const PhaseSums& more);
+// Every phase over all the steps: the sampled phases as their share of the solver on the sampled steps times
+// the solver on all steps (a ratio estimate: a delay that hits one sampled step shifts the split a little and
+// leaves the solver's total as measured; the solver's remainder is never negative).
+PhaseSeconds estimatedPhases(const PhaseSums& sums);
+
 // One slice of simulated time; values summed over the repeats.
 struct CostBucket {
   double t_start_s = 0.0;     // simulated [s]
   double t_end_s = 0.0;       // simulated [s]
   double wall_s = 0.0;        // measured step totals [s]
-  PhaseSeconds phase_s{};     // [s]
+  PhaseSums phases;
   int max_active_links = 0;   // links not frozen, largest seen in the slice
   int max_frozen_links = 0;
   std::int64_t steps = 0;
@@ -49,7 +62,7 @@ struct RepeatResult {
   double wall_time_s = 0.0;               // sum of the measured step totals [s]
   double cpu_time_s = 0.0;                // CPU time of the stepping thread over the run's loop [s]
   std::int64_t steps = 0;
-  PhaseSeconds phase_s{};                 // [s]
+  PhaseSums phases;
   double active_link_steps = 0.0;         // sum over steps of the links not frozen
   double frozen_link_steps = 0.0;         // sum over steps of the frozen links
   int max_active_links = 0;

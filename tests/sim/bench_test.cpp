@@ -78,8 +78,8 @@ TEST(Bench, ProfilerDoesNotChangeTheRun) {
   EXPECT_EQ(off.repeats[0].state_hash, plain_hash);
   EXPECT_TRUE(vine::sim::summarize(on).state_hash_consistent);
   // The profiled run was really profiled, the other not.
-  EXPECT_GT(on.repeats[0].phase_s[vine::sim::index(Phase::kChainSolve)], 0.0);
-  EXPECT_EQ(off.repeats[0].phase_s[vine::sim::index(Phase::kChainSolve)], 0.0);
+  EXPECT_GT(on.repeats[0].phases.measured_s[vine::sim::index(Phase::kChainSolve)], 0.0);
+  EXPECT_EQ(off.repeats[0].phases.measured_s[vine::sim::index(Phase::kChainSolve)], 0.0);
 }
 
 TEST(Bench, BaselineIsTheLargestActiveChainSteppedAsOften) {
