@@ -108,8 +108,10 @@ btScalar WarmStartSolver::solveGroupCacheFriendlySetup(btCollisionObject** bodie
     a.internalApplyImpulse(row.m_contactNormal1 * a.internalGetInvMass(), row.m_angularComponentA, impulse);
     b.internalApplyImpulse(row.m_contactNormal2 * b.internalGetInvMass(), row.m_angularComponentB, impulse);
   }
+  startSampledLap(profiler_);
   buildChainBlock();
   buildTipContacts();
+  sampledLap(profiler_, Phase::kChainSolve);
   return r;
 }
 
@@ -385,8 +387,10 @@ btScalar WarmStartSolver::solveSingleIteration(int iteration, btCollisionObject*
                                                btPersistentManifold** manifolds, int num_manifolds,
                                                btTypedConstraint** constraints, int num_constraints,
                                                const btContactSolverInfo& info, btIDebugDraw* debug) {
+  sampledLap(profiler_, Phase::kPgsIterations);  // the previous sweep (or the split-impulse pass)
   solveChainBlock();
   solveTipContacts();
+  sampledLap(profiler_, Phase::kChainSolve);
   const btScalar residual = btSequentialImpulseConstraintSolver::solveSingleIteration(
       iteration, bodies, num_bodies, manifolds, num_manifolds, constraints, num_constraints, info, debug);
   projectFrictionCones();
@@ -422,6 +426,7 @@ void WarmStartSolver::projectFrictionCones() {
 
 btScalar WarmStartSolver::solveGroupCacheFriendlyFinish(btCollisionObject** bodies, int num_bodies,
                                                         const btContactSolverInfo& info) {
+  sampledLap(profiler_, Phase::kPgsIterations);  // the last iteration's sweep
   const VineJoint* previous = nullptr;
   int row_index = 0;
   for (int i = 0; i < m_tmpSolverNonContactConstraintPool.size(); ++i) {

@@ -67,6 +67,8 @@
 
 #include <btBulletDynamicsCommon.h>
 
+#include "sim/profile/step_profiler.h"
+
 namespace vine::sim {
 
 // Adjusts contact points after collision detection and before they are turned into solver rows (e.g. which of the
@@ -80,6 +82,8 @@ class ContactModifier {
 class WarmStartSolver final : public btSequentialImpulseConstraintSolver {
  public:
   void setContactModifier(ContactModifier* modifier) { modifier_ = modifier; }  // not owned; nullptr: none
+  // Times the chain solve and the PGS iterations into `profiler` (null: off; not owned).
+  void setProfiler(StepProfiler* profiler) { profiler_ = profiler; }
 
  protected:
   btScalar solveGroupCacheFriendlySetup(btCollisionObject** bodies, int num_bodies, btPersistentManifold** manifolds,
@@ -148,6 +152,7 @@ class WarmStartSolver final : public btSequentialImpulseConstraintSolver {
   Eigen::MatrixXd delassus_held_;                  // (D + C), motor row held at its bound
   std::vector<Vector6> tip_dx_;                    // scratch: combined joint impulse increment
   ContactModifier* modifier_ = nullptr;            // not owned
+  StepProfiler* profiler_ = nullptr;
 };
 
 }  // namespace vine::sim

@@ -28,6 +28,7 @@
 #include "sim/base_station/base_station.h"
 #include "sim/body/vine_sim.h"
 #include "sim/twin/command_override.h"
+#include "sim/profile/step_profiler.h"
 
 namespace vine::sim {
 
@@ -54,6 +55,8 @@ class Twin {
   // of the step (knob, slider, switch, joystick, e-stop); its encoder_count
   // is ignored: the twin supplies the sensed count.
   void step(const controller::ControllerInput& readings);
+  // Times the phases of step() into `profiler`, down to Bullet's (null: off; not owned).
+  void setProfiler(StepProfiler* profiler);
 
   double time() const { return static_cast<double>(steps_) * h_s_; }
   std::int64_t steps() const { return steps_; }
@@ -93,6 +96,7 @@ class Twin {
   int steps_per_control_;
   std::int64_t steps_ = 0;
   CommandOverride override_;
+  StepProfiler* profiler_ = nullptr;
 };
 
 }  // namespace vine::sim
