@@ -112,7 +112,7 @@ void BM_RenderCourse(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(renderer->render(scene, cam));
   state.counters["cpu_ms_all_threads"] = (processCpuMs() - cpu0) / static_cast<double>(state.iterations());
   const SceneGeometry g = buildGeometry(scene, false);
-  state.counters["triangles"] = static_cast<double>(g.objects.triangleCount());
+  state.counters["triangles"] = static_cast<double>(g.triangleCount());
 }
 // aa: 0 none, 1 FXAA (default), 2 4x MSAA.
 BENCHMARK(BM_RenderCourse)->ArgNames({"shadows", "aa"})->Args({1, 1})->Args({1, 2})->Args({1, 0})->Args({0, 0})

@@ -83,6 +83,11 @@ obstacles:
       gate: {point_m: [2.45, 0, 0.175], normal: [1, 0, 0]}   # far end of the pile (duct x = 2.3 m)
 
 cameras:
+  - name: overview               # from above the duct, its roof and the rocks above 30 cm cut away
+    position_m: [3.4, -4.2, 4.2]
+    look_at_m: [3.2, 0, 0]
+    fov_y_deg: 50
+    cutaway: {mode: roof, height_m: 0.30}
   - name: tip                    # camera in the tip cap, ~120 deg wide [P]
     attach: tip
     fov_y_deg: 100

@@ -79,11 +79,17 @@ cameras:
   - name: tip
     attach: tip
     fov_y_deg: 100
-  - name: plan                  # from above, looking down on the turn
+  - name: plan                  # from above, looking down on the turn, the roof cut away
     position_m: [1.5, -1.2, 5.0]
     look_at_m: [1.5, -1.2, 0]
     up: [1, 0, 0]
     fov_y_deg: 60
+    cutaway: {mode: roof, height_m: 0.30}
+  - name: overview              # oblique, the roof cut away
+    position_m: [0.2, -4.6, 3.6]
+    look_at_m: [1.6, -0.9, 0]
+    fov_y_deg: 55
+    cutaway: {mode: roof, height_m: 0.30}
 
 goals:
   - name: past_turn

@@ -62,13 +62,19 @@ obstacles:
       - {name: shaft, length_m: 1.5, pitch_deg: 60, width_cm: 30, height_cm: 30}   # now vertical
 
 cameras:
+  - name: overview               # oblique, the duct cut along its centre plane
+    position_m: [-0.6, -3.6, 2.6]
+    look_at_m: [0.9, 0, 0.8]
+    fov_y_deg: 55
+    cutaway: section
   - name: tip
     attach: tip
     fov_y_deg: 100
-  - name: section               # side view of the ramp and shaft
+  - name: section               # side view of the ramp and shaft, cut along the duct's centre plane
     position_m: [1.2, -3.5, 1.2]
     look_at_m: [1.2, 0, 1.0]
     fov_y_deg: 60
+    cutaway: section
 
 goals:
   # The shaft starts at centre-line height 0.175 + 1.2 sin 30 = 0.775 m;

@@ -100,13 +100,28 @@ struct Ground {
   std::size_t material = 0;  // index into Scene::materials
 };
 
+// How a view sees into enclosed scenes: obstacle geometry cut away or faded
+// (the renderer's Cutaway, sim/render/camera.h, says how); never the robot.
+struct CameraCutaway {
+  enum class Mode { None, Section, Roof, Translucent };
+  Mode mode = Mode::None;
+  Eigen::Vector3d point_m = Eigen::Vector3d::Zero();  // [m] Section: a point of the plane
+  Eigen::Vector3d normal = Eigen::Vector3d::Zero();   // Section: towards the removed side; zero = automatic
+  std::optional<double> height_m;                     // [m] Roof: cut height; absent = above the robot
+  double opacity = 0.25;                              // [-] Translucent, in (0, 1]
+};
+enum class CameraLens { Default, Rectilinear, Fisheye };  // Default: fisheye at the tip mount, else rectilinear
+
 struct Camera {
   std::string name;
   bool attached_to_tip = false;           // true: position/look_at are in the tip frame
   Eigen::Vector3d position_m = Eigen::Vector3d::Zero();
   Eigen::Vector3d look_at_m = Eigen::Vector3d::UnitX();
   Eigen::Vector3d up = Eigen::Vector3d::UnitZ();  // unit
-  double fov_y_rad = 1.0;                 // vertical field of view
+  double fov_y_rad = 1.0;                 // [rad] vertical field of view (rectilinear)
+  CameraLens lens = CameraLens::Default;
+  double fisheye_fov_rad = 2.0943951023931953;  // [rad] across the image width (fisheye), 120 deg
+  CameraCutaway cutaway;
 };
 
 struct GoalTipPastGate { Gate gate; };

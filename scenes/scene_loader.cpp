@@ -461,6 +461,31 @@ std::optional<Obstacle> compileObstacle(const Node& n, std::size_t index, Contex
   return c.obstacle;
 }
 
+// `cutaway: MODE` or `cutaway: {mode: MODE, ...}` (docs/file-formats.md).
+void compileCutaway(const Node& n, CameraCutaway& cut, Diagnostics& diags) {
+  using M = CameraCutaway::Mode;
+  const std::initializer_list<std::pair<std::string_view, M>> modes{
+      {"none", M::None}, {"section", M::Section}, {"roof", M::Roof}, {"translucent", M::Translucent}};
+  if (n.isScalar()) {
+    for (const auto& [name, mode] : modes) {
+      if (n.text == name) {
+        cut.mode = mode;
+        return;
+      }
+    }
+    diags.error(n.mark, "camera cutaway must be one of none, section, roof, translucent, got '" + n.text + "'");
+    return;
+  }
+  MapReader r(n, diags, "camera cutaway");
+  if (!r.valid()) return;
+  cut.mode = r.choice<M>("mode", modes, Need::Required).value_or(M::None);
+  if (auto v = r.vector3("point", &dim::length())) cut.point_m = *v;
+  if (auto v = r.vector3("normal", nullptr)) cut.normal = *v;
+  cut.height_m = r.quantity("height", dim::length());
+  if (auto o = r.number("opacity", Need::Optional, Range{0.0, 1.0, true, false})) cut.opacity = *o;
+  r.finish();
+}
+
 std::optional<Camera> compileCamera(const Node& n, Diagnostics& diags) {
   MapReader r(n, diags, "camera");
   if (!r.valid()) return std::nullopt;
@@ -478,6 +503,12 @@ std::optional<Camera> compileCamera(const Node& n, Diagnostics& diags) {
   if (auto v = r.vector3("up", nullptr)) cam.up = *v;
   cam.fov_y_rad = r.quantity("fov_y", dim::angle(), Need::Optional, Range{0.0, std::numbers::pi, true, true})
                       .value_or(std::numbers::pi / 3.0);
+  cam.lens = r.choice<CameraLens>("lens", {{"rectilinear", CameraLens::Rectilinear}, {"fisheye", CameraLens::Fisheye}})
+                 .value_or(CameraLens::Default);
+  if (auto fov = r.quantity("fisheye_fov", dim::angle(), Need::Optional, Range{0.0, 2.0 * std::numbers::pi, true, true})) {
+    cam.fisheye_fov_rad = *fov;
+  }
+  if (const Node* cut = r.node("cutaway")) compileCutaway(*cut, cam.cutaway, diags);
   r.finish();
   if (diags.size() != before) return std::nullopt;
   const Eigen::Vector3d view = cam.look_at_m - cam.position_m;

@@ -1,7 +1,7 @@
 # vine_sim: the only target that sees Bullet (and SUNDIALS, for the base
 # station). The render library and the CLI live below it. Each concept group
 # lists its sources in its own fragment.
-set(VINE_SIM_SOURCES build_info.cpp twin/twin.cpp twin/trajectory_csv.cpp run/scenario.cpp run/summary.cpp run/render_adapter.cpp)
+set(VINE_SIM_SOURCES build_info.cpp twin/twin.cpp twin/trajectory_csv.cpp run/scenario.cpp run/summary.cpp run/render_adapter.cpp run/render_record.cpp)
 include(${CMAKE_CURRENT_SOURCE_DIR}/body.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/base_station.cmake OPTIONAL)
 add_library(vine_sim STATIC ${VINE_SIM_SOURCES})

@@ -52,6 +52,9 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--set", run.sets, "Override a scalar: PATH=VALUE (repeatable)");
   run_cmd->add_option("--record", run.record, "Write the controller's raw readings as a replayable CSV log");
   run_cmd->add_flag("--quiet", run.quiet, "No progress bar and no table");
+  run_cmd->add_flag("--render", run.render,
+                    "Keep states for figures (DIR/render_states.bin, for `render --run DIR`), draw DIR/overview.png");
+  run_cmd->add_option("--render-rate", run.render_rate_hz, "States kept per simulated second with --render (default 10)");
 
   std::vector<std::string> validate_files;
   CLI::App* validate_cmd =
@@ -82,16 +85,30 @@ int main(int argc, char** argv) {
   sweep_cmd->add_flag("--quiet", sweep.quiet, "No progress lines");
 
   vine::cli::RenderCommandOptions render;
-  CLI::App* render_cmd = app.add_subcommand("render", "Render PNG frames of a scene's replay off-screen (OSMesa)");
+  CLI::App* render_cmd = app.add_subcommand("render", "Render PNG figures of a scene's run off-screen (OSMesa)");
   render_cmd->add_option("scene", render.scene, "Scene file (YAML)")->required();
+  render_cmd->add_option("--run", render.run_dir,
+                         "Draw from the states of `vinesim run --render --out DIR` instead of replaying");
   render_cmd->add_option("--teleop", render.teleop, "Teleop script (YAML) or recorded log (CSV)");
-  render_cmd->add_option("--at", render.at_s, "Render a frame at this simulated time [s] (repeatable)");
+  render_cmd->add_option("--at", render.at,
+                         "When: a simulated time [s], 'end', or 'obstacle:NAME[+S]' (its pass, plus S s); repeatable");
+  render_cmd->add_option("--every", render.every_s, "Also every S simulated seconds from 0");
   render_cmd->add_option("--fps", render.fps, "Render a frame sequence at this rate [1/s]");
-  render_cmd->add_option("--camera", render.camera,
-                         "Camera: a named view of the scene, or auto, overview, tip (default overview)");
-  render_cmd->add_option("--size", render.size, "Image size WxH in pixels (default 1280x720, at most 8192 a side)");
-  render_cmd->add_option("--out", render.out, "A .png file for one frame, else a directory for the frames")
+  render_cmd->add_option("--camera", render.cameras,
+                         "Camera NAME[@WHEN]: a named view of the scene, auto, overview, tip, or an obstacle's name "
+                         "(a close-up); repeatable (default overview)");
+  render_cmd->add_option("--size", render.size,
+                         "Image size WxH in pixels, a panel's cell with --panel (default 1280x720, at most 8192 a side)");
+  render_cmd->add_option("--out", render.out, "A .png file for one image, else a directory for the frames")
       ->required();
+  render_cmd->add_flag("--panel", render.panel,
+                       "One labelled figure of the views (default: overview, each obstacle at its pass, tip camera)");
+  render_cmd->add_option("--columns", render.columns, "Panel cells per row (default: automatic)");
+  render_cmd->add_flag("--timelapse", render.timelapse, "One image with the body at every --at / --every time, older fainter");
+  render_cmd->add_option("--cutaway", render.cutaway,
+                         "See into enclosed scenes: none, roof[:HEIGHT_M], translucent[:OPACITY], "
+                         "section[:PX,PY,PZ,NX,NY,NZ] (not the tip camera's)");
+  render_cmd->add_option("--lens", render.lens, "rectilinear or fisheye (default: fisheye for the tip camera only)");
   render_cmd->add_option("--video", render.video, "Also encode the frames to this video through ffmpeg");
   render_cmd->add_option("--duration", render.duration_s, "Simulated time [s] (default: the scene's or the last --at)");
   render_cmd->add_option("--set", render.sets, "Override a scalar: PATH=VALUE (repeatable)");

@@ -1,16 +1,22 @@
 #include "sim/cli/render_command.h"
 
 #include <fmt/core.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <map>
 #include <memory>
 #include <optional>
 #include <stdexcept>
 
 #include "sim/cli/run_command.h"
 #include "sim/render/camera.h"
+#include "sim/render/figure.h"
+#include "sim/render/footprint.h"
 #include "sim/render/png_writer.h"
 #include "sim/render/renderer.h"
 #include "sim/render/video.h"
@@ -23,6 +29,13 @@ namespace {
 constexpr int kExitOk = 0;
 constexpr int kExitBadInput = 2;
 constexpr int kExitFailed = 3;
+constexpr const char* kStatesFile = "render_states.bin";
+
+// A usage problem, reported as `option:1:1: error: message` (exit 2).
+struct UsageError {
+  std::string where;
+  std::string message;
+};
 
 struct Size {
   int w = 0;
@@ -45,83 +58,353 @@ std::optional<Size> parseSize(const std::string& text) {
   }
 }
 
-// One frame to render: the physics step it belongs to and its file.
-struct FrameJob {
-  std::int64_t step = 0;
-  std::filesystem::path file;
+std::optional<double> parseNumber(const std::string& text) {
+  try {
+    std::size_t used = 0;
+    const double v = std::stod(text, &used);
+    if (used != text.size() || !std::isfinite(v)) return std::nullopt;
+    return v;
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+}
+
+// When a view is drawn.
+struct When {
+  enum class Kind { Time, End, Obstacle };
+  Kind kind = Kind::End;
+  double t_s = 0.0;       // Time [s]
+  std::string obstacle;   // Obstacle: at its pass ...
+  double offset_s = 0.0;  // ... plus this [s]
 };
+
+// "12.5", "end", "obstacle:aperture", "obstacle:aperture+1.5".
+std::optional<When> parseWhen(const std::string& text) {
+  When w;
+  if (text == "end") return w;
+  if (text.rfind("obstacle:", 0) == 0) {
+    w.kind = When::Kind::Obstacle;
+    std::string rest = text.substr(9);
+    if (const auto plus = rest.find('+'); plus != std::string::npos) {
+      const auto offset = parseNumber(rest.substr(plus + 1));
+      if (!offset) return std::nullopt;
+      w.offset_s = *offset;
+      rest.resize(plus);
+    }
+    if (rest.empty()) return std::nullopt;
+    w.obstacle = rest;
+    return w;
+  }
+  const auto t = parseNumber(text);
+  if (!t || *t < 0.0) return std::nullopt;
+  w.kind = When::Kind::Time;
+  w.t_s = *t;
+  return w;
+}
+
+// none | roof[:H] | translucent[:OPACITY] | section[:PX,PY,PZ,NX,NY,NZ]
+std::optional<render::Cutaway> parseCutaway(const std::string& text) {
+  render::Cutaway c;
+  const auto colon = text.find(':');
+  const std::string mode = text.substr(0, colon);
+  std::vector<double> values;
+  if (colon != std::string::npos) {
+    std::string rest = text.substr(colon + 1);
+    std::size_t start = 0;
+    while (true) {
+      const auto comma = rest.find(',', start);
+      const auto v = parseNumber(rest.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+      if (!v) return std::nullopt;
+      values.push_back(*v);
+      if (comma == std::string::npos) break;
+      start = comma + 1;
+    }
+  }
+  if (mode == "none" && values.empty()) return c;
+  if (mode == "roof" && values.size() <= 1) {
+    c.mode = render::Cutaway::Mode::Roof;
+    if (!values.empty()) c.height_m = values[0];
+    return c;
+  }
+  if (mode == "translucent" && values.size() <= 1) {
+    c.mode = render::Cutaway::Mode::Translucent;
+    if (!values.empty()) c.opacity = values[0];
+    if (!(c.opacity > 0.0 && c.opacity <= 1.0)) return std::nullopt;
+    return c;
+  }
+  if (mode == "section" && (values.empty() || values.size() == 6)) {
+    c.mode = render::Cutaway::Mode::Section;
+    if (!values.empty()) {
+      c.point_m = {values[0], values[1], values[2]};
+      c.normal = {values[3], values[4], values[5]};
+      if (c.normal.norm() < 1e-9) return std::nullopt;
+    }
+    return c;
+  }
+  return std::nullopt;
+}
+
+struct View {
+  std::string camera;
+  When when;
+};
+
+// The views of the default panel: the overview at the end; each named
+// camera (at its obstacle's pass when it is named after one); a close-up of
+// each scored obstacle without a camera of its own, at its pass; the tip
+// camera when the robot carries one.
+std::vector<View> automaticPanel(const scenes::Scene& scene) {
+  std::vector<View> views{{"overview", {}}};
+  const auto isObstacle = [&](const std::string& name) {
+    return std::any_of(scene.obstacles.begin(), scene.obstacles.end(), [&](const auto& o) { return o.name == name; });
+  };
+  const auto hasCamera = [&](const std::string& name) {
+    return std::any_of(scene.cameras.begin(), scene.cameras.end(), [&](const auto& c) { return c.name == name; });
+  };
+  std::string tip;
+  for (const auto& c : scene.cameras) {
+    if (c.attached_to_tip && c.position_m.isZero()) {
+      if (tip.empty()) tip = c.name;
+      continue;
+    }
+    if (c.name == "overview") continue;
+    View v{c.name, {}};
+    if (isObstacle(c.name)) v.when = {When::Kind::Obstacle, 0.0, c.name, 0.0};
+    views.push_back(v);
+  }
+  for (const auto& o : scene.obstacles) {
+    if (o.pass && !hasCamera(o.name)) views.push_back({o.name, {When::Kind::Obstacle, 0.0, o.name, 0.0}});
+  }
+  if (scene.robot.body.tip_cap.present) views.push_back({tip.empty() ? "tip" : tip, {}});
+  return views;
+}
+
+// A snapshot for a view, and what the label says about its time.
+struct Resolved {
+  const sim::RenderSnapshot* snap = nullptr;
+  std::string when;  // e.g. "t = 12.3 s", "passed at t = 31.2 s"
+};
+
+std::optional<Resolved> resolve(const When& w, const sim::RenderRecord& record, bool automatic, std::string& error) {
+  Resolved r;
+  switch (w.kind) {
+    case When::Kind::Time:
+      r.snap = record.nearest(w.t_s);
+      r.when = fmt::format("t = {:.1f} s", r.snap->time_s);
+      return r;
+    case When::Kind::End:
+      r.snap = &record.snapshots.back();
+      r.when = fmt::format("end, t = {:.1f} s", r.snap->time_s);
+      return r;
+    case When::Kind::Obstacle: {
+      const sim::RenderSnapshot* pass = record.passed(w.obstacle);
+      if (pass == nullptr) {
+        if (!automatic) {
+          error = "obstacle '" + w.obstacle + "' was not passed in this run";
+          return std::nullopt;
+        }
+        r.snap = &record.snapshots.back();
+        r.when = fmt::format("not passed, t = {:.1f} s", r.snap->time_s);
+        return r;
+      }
+      if (w.offset_s == 0.0) {
+        r.snap = pass;
+        r.when = fmt::format("passed at t = {:.1f} s", pass->time_s);
+      } else {
+        r.snap = record.nearest(pass->time_s + w.offset_s);
+        r.when = fmt::format("t = {:.1f} s, {:+.1f} s from its pass", r.snap->time_s, r.snap->time_s - pass->time_s);
+      }
+      return r;
+    }
+  }
+  return std::nullopt;
+}
+
+// Renderers by image size, made on first use (a context each).
+class RendererPool {
+ public:
+  explicit RendererPool(render::Backend backend) : backend_(backend) {}
+  render::Renderer& get(int w, int h) {
+    auto& r = pool_[{w, h}];
+    if (!r) r = render::makeRenderer(backend_, w, h);
+    return *r;
+  }
+  std::string description() { return pool_.empty() ? std::string() : pool_.begin()->second->description(); }
+
+ private:
+  render::Backend backend_;
+  std::map<std::pair<int, int>, std::unique_ptr<render::Renderer>> pool_;
+};
+
+// What every view of one command shares.
+struct Drawing {
+  const scenes::Scene& scene;
+  sim::RenderSceneBase base;
+  std::vector<render::CameraSpec> named;
+  std::optional<render::Cutaway> cutaway;
+  std::optional<render::Lens> lens;
+};
+
+render::Camera viewCamera(const Drawing& d, const std::string& name, const render::RenderScene& frame, double aspect) {
+  render::Camera cam = sim::sceneCamera(name, frame, d.base, d.named, aspect);
+  if (d.cutaway && !cam.inside_tip_cap) cam.cutaway = *d.cutaway;
+  if (d.lens) cam.lens = *d.lens;
+  return cam;
+}
+
+render::Image drawView(const Drawing& d, RendererPool& pool, const std::string& camera,
+                       const sim::RenderSnapshot& snap, int w, int h, bool overlay) {
+  const auto frame = sim::renderFrame(d.base, d.scene, snap, overlay);
+  return pool.get(w, h).render(frame, viewCamera(d, camera, frame, static_cast<double>(w) / h));
+}
+
+// Replays the scene once, keeping the snapshots the views need.
+std::optional<sim::RenderRecord> replay(const scenes::Scene& scene, sim::Scenario& scenario,
+                                        std::vector<std::int64_t> steps,
+                                        std::map<std::string, std::vector<std::int64_t>> after_pass, bool quiet) {
+  sim::RenderRecorder recorder(scene, 0.0, std::move(steps), std::move(after_pass));
+  const bool progress = !quiet && isatty(STDERR_FILENO) != 0;
+  auto last = std::chrono::steady_clock::now();
+  recorder.observe(scenario);
+  while (scenario.status() == sim::RunStatus::Running) {
+    if (scenario.step() == sim::RunStatus::Diverged) {
+      fmt::print(stderr, "vinesim: error: the simulation diverged at t = {:.3f} s: {}\n", scenario.twin().time(),
+                 scenario.divergence());
+      return std::nullopt;
+    }
+    recorder.observe(scenario);
+    if (progress && std::chrono::steady_clock::now() - last > std::chrono::milliseconds(250)) {
+      last = std::chrono::steady_clock::now();
+      fmt::print(stderr, "\rreplaying {}: {:6.1f} / {:.0f} s", scene.name, scenario.twin().time(), scenario.duration());
+    }
+  }
+  if (progress) fmt::print(stderr, "\n");
+  recorder.finish(scenario);
+  return recorder.take();
+}
+
+// Rows as full as they can be: 1-3 cells in one row, 4 as 2 x 2, 5-6 in
+// rows of 3, more in rows of 4.
+int automaticColumns(std::size_t cells) {
+  if (cells <= 3) return static_cast<int>(std::max<std::size_t>(cells, 1));
+  if (cells == 4) return 2;
+  return cells <= 6 ? 3 : 4;
+}
+
+int failUsage(const UsageError& e) {
+  fmt::print(stderr, "{}:1:1: error: {}\n", e.where, e.message);
+  return kExitBadInput;
+}
 
 }  // namespace
 
 int renderScene(const RenderCommandOptions& o) {
   const auto size = parseSize(o.size);
-  if (!size) {
-    fmt::print(stderr, "--size:1:1: error: expected WxH in pixels, e.g. 1280x720, got '{}'\n", o.size);
-    return kExitBadInput;
-  }
+  if (!size) return failUsage({"--size", "expected WxH in pixels, e.g. 1280x720, got '" + o.size + "'"});
   render::Backend backend;
   try {
     render::checkImageSize(size->w, size->h);
     backend = render::parseBackend(o.backend);
   } catch (const std::invalid_argument& e) {
-    fmt::print(stderr, "--size:1:1: error: {}\n", e.what());
-    return kExitBadInput;
+    return failUsage({"--size", e.what()});
   }
-  if (o.fps < 0.0 || o.fps > 240.0) {
-    fmt::print(stderr, "--fps:1:1: error: frame rate must be in (0, 240]\n");
-    return kExitBadInput;
+  if (o.fps < 0.0 || o.fps > 240.0) return failUsage({"--fps", "frame rate must be in (0, 240]"});
+  if (!o.video.empty() && o.fps <= 0.0) return failUsage({"--video", "a video needs a frame rate: add --fps F"});
+  if (o.every_s < 0.0) return failUsage({"--every", "the interval must be > 0 s"});
+  if (o.columns < 0 || o.columns > 16) return failUsage({"--columns", "must be in 1..16 (0: automatic)"});
+  if (static_cast<int>(o.panel) + static_cast<int>(o.timelapse) + static_cast<int>(o.fps > 0.0) > 1) {
+    return failUsage({"--panel", "choose one of --panel, --timelapse and --fps"});
   }
-  if (!o.video.empty() && o.fps <= 0.0) {
-    fmt::print(stderr, "--video:1:1: error: a video needs a frame rate: add --fps F\n");
-    return kExitBadInput;
+  std::vector<When> at;
+  for (const auto& text : o.at) {
+    const auto w = parseWhen(text);
+    if (!w) return failUsage({"--at", "expected a time >= 0 [s], 'end' or 'obstacle:NAME[+S]', got '" + text + "'"});
+    at.push_back(*w);
   }
-  for (double t : o.at_s) {
-    if (!(t >= 0.0)) {
-      fmt::print(stderr, "--at:1:1: error: times must be >= 0 s\n");
-      return kExitBadInput;
+  std::optional<render::Cutaway> cutaway;
+  if (!o.cutaway.empty()) {
+    cutaway = parseCutaway(o.cutaway);
+    if (!cutaway) {
+      return failUsage({"--cutaway", "expected none, roof[:HEIGHT_M], translucent[:OPACITY] or "
+                                     "section[:PX,PY,PZ,NX,NY,NZ], got '" + o.cutaway + "'"});
     }
   }
+  std::optional<render::Lens> lens;
+  if (o.lens == "rectilinear") lens = render::Lens::Rectilinear;
+  if (o.lens == "fisheye") lens = render::Lens::Fisheye;
+  if (!o.lens.empty() && !lens) return failUsage({"--lens", "expected rectilinear or fisheye, got '" + o.lens + "'"});
 
   const auto loaded = loadSceneForCli(o.scene, o.sets, "", o.teleop);
   if (!loaded) return kExitBadInput;
   const scenes::Scene& scene = *loaded;
-
-  // The run lasts to the last requested frame.
-  double duration = o.duration_s > 0.0 ? o.duration_s : scene.duration_s;
-  if (o.fps <= 0.0 && !o.at_s.empty() && o.duration_s <= 0.0) {
-    duration = *std::max_element(o.at_s.begin(), o.at_s.end());
-  }
   const double h = scene.physics_step_s;
-  std::vector<FrameJob> jobs;
-  const std::filesystem::path out(o.out);
-  const bool single_file = out.extension() == ".png";
+
+  // The views: --camera NAME[@WHEN], each at its own time or at every --at.
+  std::vector<View> views;
+  const bool automatic = o.panel && o.cameras.empty();
+  if (automatic) views = automaticPanel(scene);
+  std::vector<When> times = at;
+  const double span = o.duration_s > 0.0 ? o.duration_s : scene.duration_s;
+  if (o.every_s > 0.0) {
+    for (double t = 0.0; t <= span + 1e-9; t += o.every_s) times.push_back({When::Kind::Time, t, "", 0.0});
+  }
+  if (times.empty()) times.push_back({});
+  for (const auto& c : o.cameras.empty() && !automatic ? std::vector<std::string>{"overview"} : o.cameras) {
+    const auto atsign = c.find('@');
+    if (atsign != std::string::npos) {
+      const auto w = parseWhen(c.substr(atsign + 1));
+      if (!w) return failUsage({"--camera", "expected NAME@WHEN with WHEN a time, 'end' or 'obstacle:NAME', got '" + c + "'"});
+      views.push_back({c.substr(0, atsign), *w});
+    } else if (o.panel) {
+      views.push_back({c, times.front()});
+    } else {
+      for (const auto& w : times) views.push_back({c, w});
+    }
+  }
+  if ((o.timelapse || o.fps > 0.0) && o.cameras.size() > 1) {
+    return failUsage({"--camera", "a time-lapse or a frame sequence has one camera"});
+  }
+  if (o.timelapse && times.size() < 2) {
+    return failUsage({"--timelapse", "needs at least two times (--at ... --at ..., or --every S)"});
+  }
   if (o.fps > 0.0) {
-    const auto n = static_cast<std::int64_t>(std::floor(duration * o.fps + 1e-9)) + 1;
-    for (std::int64_t k = 0; k < n; ++k) {
-      jobs.push_back({std::llround(static_cast<double>(k) / o.fps / h), out / fmt::format("frame_{:05d}.png", k)});
-    }
-  } else {
-    std::vector<double> times = o.at_s;
-    if (times.empty()) times.push_back(duration);
-    for (double t : times) {
-      const auto step = std::llround(std::min(t, duration) / h);
-      const auto file = single_file && times.size() == 1 ? out : out / fmt::format("{}_t{:07.2f}.png", o.camera, t);
-      jobs.push_back({step, file});
+    const auto n = static_cast<std::int64_t>(std::floor(span * o.fps + 1e-9)) + 1;
+    const std::string cam = views.front().camera;
+    views.clear();
+    for (std::int64_t k = 0; k < n; ++k) views.push_back({cam, {When::Kind::Time, static_cast<double>(k) / o.fps, "", 0.0}});
+  }
+  if (o.timelapse) {
+    const std::string cam = views.front().camera;
+    views.clear();
+    for (const auto& w : times) views.push_back({cam, w});
+  }
+
+  // Obstacle names are checked before any simulation.
+  for (const auto& v : views) {
+    if (v.when.kind != When::Kind::Obstacle) continue;
+    const bool known = std::any_of(scene.obstacles.begin(), scene.obstacles.end(),
+                                   [&](const auto& ob) { return ob.name == v.when.obstacle; });
+    if (!known) {
+      std::string names;
+      for (const auto& ob : scene.obstacles) names += (names.empty() ? "" : ", ") + ob.name;
+      return failUsage({"--at", "unknown obstacle '" + v.when.obstacle + "' (known: " + names + ")"});
     }
   }
-  if (single_file && jobs.size() > 1) {
-    fmt::print(stderr, "--out:1:1: error: {} frames need a directory, not a .png file\n", jobs.size());
-    return kExitBadInput;
+  const std::filesystem::path out(o.out);
+  const bool one_image = o.panel || o.timelapse || views.size() == 1;
+  const bool single_file = out.extension() == ".png";
+  if ((o.panel || o.timelapse) && !single_file) {
+    return failUsage({"--out", "a panel or a time-lapse is one image: give a .png file"});
   }
-  std::sort(jobs.begin(), jobs.end(), [](const FrameJob& a, const FrameJob& b) { return a.step < b.step; });
+  if (single_file && !one_image) {
+    return failUsage({"--out", fmt::format("{} frames need a directory, not a .png file", views.size())});
+  }
   try {
     if (!single_file) std::filesystem::create_directories(out);
-    render::checkWritablePath(jobs.front().file);
+    render::checkWritablePath(single_file ? out : out / "frame.png");
   } catch (const std::exception& e) {
-    fmt::print(stderr, "{}:1:1: error: cannot write here: {}\n", o.out, e.what());
-    return kExitBadInput;
+    return failUsage({o.out, std::string("cannot write here: ") + e.what()});
   }
-
   std::optional<std::filesystem::path> ffmpeg;
   std::string ffmpeg_missing;
   if (!o.video.empty()) {
@@ -132,72 +415,166 @@ int renderScene(const RenderCommandOptions& o) {
     }
   }
 
-  sim::ScenarioSettings settings;
-  settings.duration_s = duration + h;  // the last frame's step is inside the run
-  const auto scenario = makeScenarioForCli(scene, settings, o.scene);
-  if (!scenario) return kExitBadInput;
-  const sim::RenderSceneBase base = sim::renderSceneBase(scene);
-  const auto named = sim::cameraSpecs(scene);
-  const double aspect = static_cast<double>(size->w) / static_cast<double>(size->h);
-  try {
-    // Unknown camera names fail before the run, not after it.
-    static_cast<void>(render::selectCamera(o.camera, sim::renderFrame(base, scene, *scenario, false), named, aspect));
-  } catch (const std::invalid_argument& e) {
-    fmt::print(stderr, "--camera:1:1: error: {}\n", e.what());
-    return kExitBadInput;
+  Drawing d{scene, sim::renderSceneBase(scene), sim::cameraSpecs(scene), cutaway, lens};
+  std::optional<sim::RenderRecord> record;
+  if (!o.run_dir.empty()) {
+    try {
+      record = sim::readRenderRecord(std::filesystem::path(o.run_dir) / kStatesFile);
+    } catch (const sim::RenderRecordError& e) {
+      fmt::print(stderr, "{}\n", e.what());
+      return kExitBadInput;
+    }
+    if (record->scene_name != scene.name || record->dynamic_bodies != d.base.dynamic_primitive.size() ||
+        record->obstacle_names.size() != scene.obstacles.size() || record->snapshots.empty()) {
+      return failUsage({o.run_dir, "these render states are of scene '" + record->scene_name + "', not of " + o.scene +
+                                   " as loaded (same file and --set overrides?)"});
+    }
+    if (o.fps > record->rate_hz && !o.quiet) {
+      fmt::print(stderr, "vinesim: note: the run kept {} states per second; frames at {} fps repeat some\n",
+                 record->rate_hz, o.fps);
+    }
+  } else {
+    // The replay lasts to the last requested frame.
+    double duration = o.duration_s > 0.0 ? o.duration_s : scene.duration_s;
+    const bool only_times =
+        std::all_of(views.begin(), views.end(), [](const View& v) { return v.when.kind == When::Kind::Time; });
+    if (o.duration_s <= 0.0 && only_times && o.every_s <= 0.0 && o.fps <= 0.0) {
+      duration = 0.0;
+      for (const auto& v : views) duration = std::max(duration, v.when.t_s);
+    }
+    std::vector<std::int64_t> steps;
+    std::map<std::string, std::vector<std::int64_t>> after_pass;
+    for (const auto& v : views) {
+      if (v.when.kind == When::Kind::Time) steps.push_back(std::llround(std::min(v.when.t_s, duration) / h));
+      if (v.when.kind == When::Kind::Obstacle && v.when.offset_s != 0.0) {
+        after_pass[v.when.obstacle].push_back(std::llround(v.when.offset_s / h));
+      }
+    }
+    sim::ScenarioSettings settings;
+    settings.duration_s = duration + h;  // the last frame's step is inside the run
+    const auto scenario = makeScenarioForCli(scene, settings, o.scene);
+    if (!scenario) return kExitBadInput;
+    // Unknown cameras fail before the replay, not after it.
+    try {
+      const auto frame = sim::renderFrame(d.base, scene, *scenario, false);
+      for (const auto& v : views) static_cast<void>(viewCamera(d, v.camera, frame, static_cast<double>(size->w) / size->h));
+    } catch (const std::invalid_argument& e) {
+      return failUsage({"--camera", e.what()});
+    }
+    record = replay(scene, *scenario, std::move(steps), std::move(after_pass), o.quiet);
+    if (!record) return kExitFailed;
   }
 
+  std::vector<Resolved> resolved;
+  std::vector<View> kept;
+  for (const auto& v : views) {
+    std::string error;
+    auto r = resolve(v.when, *record, automatic, error);
+    if (!r) return failUsage({"--at", error});
+    // Times past an early end all give the last state: draw it once (a
+    // frame sequence keeps its rate).
+    bool repeat = false;
+    for (std::size_t j = 0; j < kept.size(); ++j) repeat = repeat || (kept[j].camera == v.camera && resolved[j].snap == r->snap);
+    if (repeat && o.fps <= 0.0 && !o.panel) continue;
+    kept.push_back(v);
+    resolved.push_back(*r);
+  }
+  views = std::move(kept);
+
+  RendererPool pool(backend);
   try {
-    auto renderer = render::makeRenderer(backend, size->w, size->h);
-    // Frame sequences are encoded on a second thread at the fast level;
-    // single figures at the smaller-file level.
-    const bool sequence = jobs.size() > 1;
-    std::optional<render::AsyncPngWriter> writer;
-    if (sequence) writer.emplace(render::kPngLevelFrames, 4);
-    std::unique_ptr<render::VideoPipe> video;
-    if (ffmpeg) video = std::make_unique<render::VideoPipe>(*ffmpeg, o.video, size->w, size->h, o.fps);
-    std::size_t next = 0;
-    while (next < jobs.size()) {
-      while (next < jobs.size() && jobs[next].step <= scenario->twin().steps()) {
-        const auto frame = sim::renderFrame(base, scene, *scenario, o.overlay);
-        const auto camera = render::selectCamera(o.camera, frame, named, aspect);
-        render::Image image = renderer->render(frame, camera);
+    if (o.panel) {
+      const bool wide_first = views.front().camera == "overview" && views.size() > 1;
+      const std::size_t grid = views.size() - (wide_first ? 1 : 0);
+      const int columns = o.columns > 0 ? o.columns : automaticColumns(grid);
+      const auto layout = render::panelLayout(views.size(), size->w, size->h, columns, wide_first);
+      std::vector<render::Image> images;
+      std::vector<std::string> labels;
+      for (std::size_t i = 0; i < views.size(); ++i) {
+        const auto& cell = layout.cells[i];
+        images.push_back(drawView(d, pool, views[i].camera, *resolved[i].snap, cell.w, cell.h, o.overlay));
+        labels.push_back(render::panelLetter(i) + " " + views[i].camera + ", " + resolved[i].when);
+      }
+      render::writePng(out, render::composePanels(layout, images, labels), render::kPngLevelFigure);
+    } else if (o.timelapse) {
+      std::vector<const sim::RenderSnapshot*> snaps;
+      for (const auto& r : resolved) snaps.push_back(r.snap);
+      std::sort(snaps.begin(), snaps.end(), [](const auto* a, const auto* b) { return a->step < b->step; });
+      snaps.erase(std::unique(snaps.begin(), snaps.end()), snaps.end());
+      const auto frame = sim::timeLapseFrame(d.base, scene, snaps, o.overlay);
+      const double aspect = static_cast<double>(size->w) / size->h;
+      render::Image image = pool.get(size->w, size->h).render(frame, viewCamera(d, views.front().camera, frame, aspect));
+      if (!o.overlay) {
+        std::string label = views.front().camera + ", bodies at t =";
+        for (const auto* s : snaps) label += fmt::format(" {:.1f}", s->time_s);
+        render::drawLabel(image, label + " s");
+      }
+      render::writePng(out, image, render::kPngLevelFigure);
+    } else {
+      // Frame sequences are encoded on a second thread at the fast level;
+      // single figures at the smaller-file level.
+      std::optional<render::AsyncPngWriter> writer;
+      if (views.size() > 1) writer.emplace(render::kPngLevelFrames, 4);
+      std::unique_ptr<render::VideoPipe> video;
+      if (ffmpeg) video = std::make_unique<render::VideoPipe>(*ffmpeg, o.video, size->w, size->h, o.fps);
+      for (std::size_t i = 0; i < views.size(); ++i) {
+        render::Image image = drawView(d, pool, views[i].camera, *resolved[i].snap, size->w, size->h, o.overlay);
         if (video) video->write(image);
-        if (writer) {
-          writer->submit(jobs[next].file, std::move(image));
-        } else {
-          render::writePng(jobs[next].file, image, render::kPngLevelFigure);
+        std::filesystem::path file = out;
+        if (!single_file) {
+          file = out / (o.fps > 0.0 ? fmt::format("frame_{:05d}.png", i)
+                                    : fmt::format("{}_t{:07.2f}.png", views[i].camera, resolved[i].snap->time_s));
         }
-        ++next;
+        if (writer) {
+          writer->submit(file, std::move(image));
+        } else {
+          render::writePng(file, image, render::kPngLevelFigure);
+        }
       }
-      if (next >= jobs.size()) break;
-      const auto status = scenario->step();
-      if (status == sim::RunStatus::Diverged) {
-        fmt::print(stderr, "vinesim: error: the simulation diverged at t = {:.3f} s: {}\n", scenario->twin().time(),
-                   scenario->divergence());
-        return kExitFailed;
-      }
-      if (status != sim::RunStatus::Running) {
-        // The run ended early (goal reached, stalled): the remaining frames show its final state.
-        for (std::size_t k = next; k < jobs.size(); ++k) jobs[k].step = scenario->twin().steps();
-      }
+      if (writer) writer->finish();
+      if (video) video->finish();
     }
-    if (writer) writer->finish();
-    if (video) video->finish();
     if (!o.quiet) {
-      fmt::print("{}: {} frame(s) from camera '{}' at {}x{} ({})\n", scene.name, jobs.size(), o.camera, size->w,
-                 size->h, renderer->description());
+      const char* what = o.panel ? "panel figure" : (o.timelapse ? "time-lapse" : "frame(s)");
+      fmt::print("{}: {} view(s) as {} at {}x{}{} -> {} ({})\n", scene.name, views.size(), what, size->w, size->h,
+                 o.run_dir.empty() ? "" : ", from the run's states", o.out, pool.description());
     }
   } catch (const std::invalid_argument& e) {
-    fmt::print(stderr, "{}:1:1: error: {}\n", o.scene, e.what());
-    return kExitBadInput;
+    return failUsage({o.scene, e.what()});
   } catch (const std::exception& e) {
     fmt::print(stderr, "vinesim: error: rendering failed: {}\n", e.what());
     return kExitFailed;
   }
-  if (!ffmpeg_missing.empty()) {
-    fmt::print(stderr, "{}:1:1: error: {}\n", o.video, ffmpeg_missing);
+  if (!ffmpeg_missing.empty()) return failUsage({o.video, ffmpeg_missing});
+  return kExitOk;
+}
+
+int writeRunRenderOutputs(const scenes::Scene& scene, const sim::RenderRecord& record, const std::string& out_dir,
+                          bool draw_overview, bool quiet) {
+  const std::filesystem::path dir(out_dir);
+  const sim::RenderSceneBase base = sim::renderSceneBase(scene);
+  try {
+    sim::writeRenderRecord(dir / kStatesFile, record);
+    std::ofstream footprint(dir / "footprint.csv");
+    if (!footprint) throw sim::RenderRecordError((dir / "footprint.csv").string() + ":1:1: error: cannot write here");
+    render::writeOutlinesCsv(footprint, render::planOutlines(base.scene), scene.name);
+  } catch (const sim::RenderRecordError& e) {
+    fmt::print(stderr, "{}\n", e.what());
     return kExitBadInput;
+  }
+  if (!draw_overview || record.snapshots.empty()) return kExitOk;
+  try {
+    Drawing d{scene, base, sim::cameraSpecs(scene), std::nullopt, std::nullopt};
+    RendererPool pool(render::Backend::OSMesa);
+    const render::Image image = drawView(d, pool, "overview", record.snapshots.back(), 1280, 720, true);
+    render::writePng(dir / "overview.png", image, render::kPngLevelFigure);
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "vinesim: error: rendering the overview failed: {}\n", e.what());
+    return kExitFailed;
+  }
+  if (!quiet) {
+    fmt::print("render outputs: {0}/{1} ({2} states), {0}/footprint.csv, {0}/overview.png\n", out_dir, kStatesFile,
+               record.snapshots.size());
   }
   return kExitOk;
 }

@@ -12,6 +12,8 @@
 #include "scenes/overrides.h"
 #include "scenes/scene_loader.h"
 #include "scenes/validate.h"
+#include "sim/cli/render_command.h"
+#include "sim/run/render_record.h"
 #include "sim/run/scenario.h"
 #include "sim/run/summary.h"
 #include "sim/twin/trajectory_csv.h"
@@ -101,6 +103,10 @@ int runScene(const RunOptions& options, const std::string& vinesim_version) {
     fmt::print(stderr, "--duration:1:1: error: duration must be positive\n");
     return kExitBadInput;
   }
+  if (options.render && !(options.render_rate_hz > 0.0 && options.render_rate_hz <= 1000.0)) {
+    fmt::print(stderr, "--render-rate:1:1: error: the rate must be in (0, 1000] states per second\n");
+    return kExitBadInput;
+  }
 
   sim::ScenarioSettings settings;
   settings.duration_s = options.duration_s;
@@ -134,11 +140,16 @@ int runScene(const RunOptions& options, const std::string& vinesim_version) {
   g_interrupted = 0;
   const auto previous = std::signal(SIGINT, onInterrupt);
 
+  // --render: the states figures are drawn from after the run.
+  std::optional<sim::RenderRecorder> render_states;
+  if (options.render) render_states.emplace(scene, options.render_rate_hz);
+
   sim::RunTiming timing;
   std::string internal_error;
   const auto start = std::chrono::steady_clock::now();
   auto last_draw = start;
   csv.write(twin);
+  if (render_states) render_states->observe(*scenario);
   try {
     while (scenario->status() == sim::RunStatus::Running) {
       if (g_interrupted != 0) {
@@ -154,6 +165,7 @@ int runScene(const RunOptions& options, const std::string& vinesim_version) {
                               r.q_y, r.q_z, r.estop ? 1 : 0);
       }
       if (twin.steps() % log_every == 0) csv.write(twin);
+      if (render_states) render_states->observe(*scenario);
       if (progress) {
         const auto now = std::chrono::steady_clock::now();
         if (now - last_draw > std::chrono::milliseconds(250)) {
@@ -178,6 +190,14 @@ int runScene(const RunOptions& options, const std::string& vinesim_version) {
   } catch (const std::exception& e) {
     fmt::print(stderr, "vinesim: internal error: {}\n", e.what());
     return kExitDiverged;
+  }
+  if (render_states) {
+    render_states->finish(*scenario);
+    const bool failed = !internal_error.empty() || scenario->status() == sim::RunStatus::Diverged;
+    if (const int rc = writeRunRenderOutputs(scene, render_states->record(), out_dir, !failed, options.quiet);
+        rc != kExitOk) {
+      return rc;
+    }
   }
   if (!internal_error.empty()) {
     fmt::print(stderr, "vinesim: error: the simulation failed at t = {:.3f} s: {} (partial outputs in {})\n",

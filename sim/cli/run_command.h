@@ -21,6 +21,11 @@ struct RunOptions {
   std::vector<std::string> sets;     // --set PATH=VALUE, in order
   std::string record;                // --record FILE: the raw readings, replayable with --teleop
   bool quiet = false;
+  // --render: also keep states for rendering (DIR/render_states.bin, at
+  // render_rate_hz plus each obstacle's pass and the end) and draw
+  // DIR/overview.png, so that figures need no second replay.
+  bool render = false;
+  double render_rate_hz = 10.0;      // --render-rate [1/s]
 };
 
 int runScene(const RunOptions& options, const std::string& vinesim_version);

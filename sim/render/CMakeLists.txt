@@ -1,10 +1,13 @@
 # vine_render: everything that sees GL. Nothing outside sim/render/ includes
 # a GL, OSMesa or EGL header; callers use renderer.h, camera.h,
-# render_scene.h, png_writer.h and video.h. GL entry points are fetched at run
+# render_scene.h, png_writer.h, video.h, figure.h and footprint.h. GL entry points are fetched at run
 # time from the context (gl_api.h), so OSMesa and EGL can share one binary.
+# figure.h composes labelled panels; footprint.h gives plan-view outlines.
 set(VINE_RENDER_SOURCES
   bitmap_font.cpp
   camera.cpp
+  figure.cpp
+  footprint.cpp
   gl_renderer.cpp
   image.cpp
   offscreen_context.cpp
@@ -26,7 +29,7 @@ target_include_directories(vine_render PUBLIC ${PROJECT_SOURCE_DIR})
 # scene layer does.
 target_link_libraries(vine_render
   PUBLIC vinesim::dep_eigen
-  PRIVATE vinesim::options vinesim::dep_osmesa PNG::PNG Threads::Threads)
+  PRIVATE vinesim::options vinesim::dep_osmesa PNG::PNG Threads::Threads fmt::fmt)
 if(VINE_EGL_FOUND)
   target_link_libraries(vine_render PRIVATE PkgConfig::VINE_EGL)
 endif()

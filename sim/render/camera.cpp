@@ -84,7 +84,19 @@ Camera overviewCamera(const RenderScene& scene, double aspect) {
   return frameBounds("overview", sceneBounds(scene), aspect);
 }
 
-Camera tipCamera(const RenderScene& scene, double aspect) {
+Camera obstacleCamera(std::string name, const Bounds& obstacle, const RenderScene& scene, double aspect) {
+  Bounds b;
+  // A long obstacle (a duct, a wall) is framed where the tip is, not whole.
+  if (!obstacle.empty() && obstacle.radius() <= 1.0) b.add(obstacle);
+  if (!scene.robot.frames.empty()) {
+    const double around = b.empty() ? 0.5 : 0.3;
+    addSphere(b, scene.robot.frames.back().position_m, around);
+  }
+  if (b.empty()) b = obstacle;
+  return frameBounds(std::move(name), b, aspect, -2.2, 0.5, 0.6);
+}
+
+Camera tipCamera(const RenderScene& scene, double aspect, Lens lens) {
   if (!(aspect > 0.0)) throw std::invalid_argument("tip camera: aspect must be positive");
   const RenderPose& tip = tipFrame(scene);
   const Eigen::Matrix3d r = tip.orientation.normalized().toRotationMatrix();
@@ -96,19 +108,72 @@ Camera tipCamera(const RenderScene& scene, double aspect) {
   cam.eye_m = tip.position_m + (scene.robot.body_radius_m + 0.01) * forward;
   cam.target_m = cam.eye_m + forward;
   cam.up = r.col(2);
+  cam.lens = lens;
+  cam.fisheye_fov_rad = kTipCameraHorizontalFovRad;
   cam.fov_y_rad = 2.0 * std::atan(std::tan(0.5 * kTipCameraHorizontalFovRad) / aspect);
+  // Small wide-angle modules lose about half their brightness at 50-60
+  // degrees off axis: cos(theta)^1.6 gives 0.33 at the 60 degree edge.
+  cam.vignetting = 0.4;
   cam.near_m = 0.005;
-  cam.hide_tip_cap = true;
+  cam.inside_tip_cap = true;
   Light led;
   led.type = LightType::Spot;
   led.position_m = cam.eye_m;
   led.direction = forward;
-  led.intensity = 1.5;
-  led.range_m = 0.6;  // tunnels are 0.3-1 m across (paper); the LED strip lights about that far
-  led.cone_half_angle_rad = 0.5 * kTipCameraHorizontalFovRad + 0.2;
-  led.colour = Rgb{1.0, 0.97, 0.9};
+  led.intensity = 2.2;
+  // Intensity ~ 1 / (1 + (d / 0.35 m)^2): full on a wall beside the cap in a
+  // 30-100 cm tunnel (paper), a tenth at 1 m, 3 % at 2 m.
+  led.range_m = 0.35;
+  led.cone_half_angle_rad = 1.3;  // 75 degrees: the ring's LEDs face forward with wide beams
+  led.colour = Rgb{1.0, 0.96, 0.88};
   cam.headlight = led;
   return cam;
+}
+
+std::optional<ClipPlane> cutawayPlane(const Cutaway& cutaway, const RenderScene& scene, const Camera& camera) {
+  switch (cutaway.mode) {
+    case Cutaway::Mode::None:
+    case Cutaway::Mode::Translucent:
+      return std::nullopt;
+    case Cutaway::Mode::Roof: {
+      double h = 0.0;
+      if (cutaway.height_m) {
+        h = *cutaway.height_m;
+      } else {
+        // The top of the tube (actuators included) and of the cap; the base
+        // station is drawn whole anyway, since the robot is never cut.
+        const RenderRobot& robot = scene.robot;
+        if (robot.frames.empty()) throw std::invalid_argument("roof cut-away: no robot to place the cut above; give a height");
+        double top = -1e300;
+        for (const auto& f : robot.frames) top = std::max(top, f.position_m.z());
+        top += robot.body_radius_m + 2.0 * robot.actuator_radius_m;
+        if (robot.tip_cap) {
+          top = std::max(top, robot.frames.back().position_m.z() + 0.5 * robot.tip_cap->inner_diameter_m + robot.tip_cap->wall_m);
+        }
+        h = top + 0.05;
+      }
+      if (!std::isfinite(h)) throw std::invalid_argument("roof cut-away: height must be finite");
+      return ClipPlane{Eigen::Vector3d::UnitZ(), h};
+    }
+    case Cutaway::Mode::Section: {
+      if (!cutaway.point_m.allFinite() || !cutaway.normal.allFinite()) {
+        throw std::invalid_argument("section cut-away: point and normal must be finite");
+      }
+      if (cutaway.normal.norm() > 1e-9) {
+        const Eigen::Vector3d n = cutaway.normal.normalized();
+        return ClipPlane{n, n.dot(cutaway.point_m)};
+      }
+      Bounds centre_of = robotBounds(scene.robot);
+      if (centre_of.empty()) centre_of = sceneBounds(scene);
+      const Eigen::Vector3d c = centre_of.empty() ? Eigen::Vector3d::Zero() : centre_of.centre();
+      const Eigen::Vector3d view = camera.eye_m - camera.target_m;
+      Eigen::Vector3d n(view.x(), view.y(), 0.0);
+      // Looking down steeply (a plan view), cut horizontally instead.
+      n = n.norm() < 0.3 * view.norm() ? Eigen::Vector3d(0.0, 0.0, view.z() >= 0.0 ? 1.0 : -1.0) : n.normalized();
+      return ClipPlane{n, n.dot(c)};
+    }
+  }
+  return std::nullopt;
 }
 
 Camera selectCamera(std::string_view name, const RenderScene& scene, const std::vector<CameraSpec>& named,
@@ -120,25 +185,33 @@ Camera selectCamera(std::string_view name, const RenderScene& scene, const std::
     Camera cam;
     if (spec.attached_to_tip && spec.eye_m.isZero()) {
       // A view carried at the tip itself is the tip camera: at the mount
-      // inside the clear cap (cap hidden), with the LED light.
-      cam = tipCamera(scene, aspect);
+      // inside the clear cap, with the LED ring; fisheye unless the scene
+      // asks for the rectilinear view.
+      const Lens lens = spec.lens.value_or(Lens::Fisheye);
+      cam = tipCamera(scene, aspect, lens);
       const Eigen::Quaterniond q = tipFrame(scene).orientation.normalized();
       if (spec.target_m.norm() > 0.0) cam.target_m = cam.eye_m + q * spec.target_m.normalized();
       cam.up = q * spec.up;
-    } else if (spec.attached_to_tip) {
-      // A chase view: offset in the tip frame, looking at a point in it.
-      const RenderPose& tip = tipFrame(scene);
-      const Eigen::Quaterniond q = tip.orientation.normalized();
-      cam.eye_m = tip.position_m + q * spec.eye_m;
-      cam.target_m = tip.position_m + q * spec.target_m;
-      cam.up = q * spec.up;
+      if (lens == Lens::Rectilinear) cam.fov_y_rad = spec.fov_y_rad;
     } else {
-      cam.eye_m = spec.eye_m;
-      cam.target_m = spec.target_m;
-      cam.up = spec.up;
+      if (spec.attached_to_tip) {
+        // A chase view: offset in the tip frame, looking at a point in it.
+        const RenderPose& tip = tipFrame(scene);
+        const Eigen::Quaterniond q = tip.orientation.normalized();
+        cam.eye_m = tip.position_m + q * spec.eye_m;
+        cam.target_m = tip.position_m + q * spec.target_m;
+        cam.up = q * spec.up;
+      } else {
+        cam.eye_m = spec.eye_m;
+        cam.target_m = spec.target_m;
+        cam.up = spec.up;
+      }
+      cam.lens = spec.lens.value_or(Lens::Rectilinear);
+      cam.fov_y_rad = spec.fov_y_rad;
     }
+    cam.fisheye_fov_rad = spec.fisheye_fov_rad;
     cam.name = spec.name;
-    cam.fov_y_rad = spec.fov_y_rad;
+    cam.cutaway = spec.cutaway;
     return cam;
   }
   if (name == "auto") return autoFrameRobot(scene, aspect);

@@ -25,6 +25,9 @@ namespace vine::render {
   X(PFNGLENABLEPROC, Enable)                                              \
   X(PFNGLDISABLEPROC, Disable)                                            \
   X(PFNGLDEPTHFUNCPROC, DepthFunc)                                        \
+  X(PFNGLDEPTHMASKPROC, DepthMask)                                        \
+  X(PFNGLBLENDFUNCPROC, BlendFunc)                                        \
+  X(PFNGLSCISSORPROC, Scissor)                                            \
   X(PFNGLPOLYGONOFFSETPROC, PolygonOffset)                                \
   X(PFNGLFINISHPROC, Finish)                                              \
   X(PFNGLREADPIXELSPROC, ReadPixels)                                      \
@@ -59,6 +62,7 @@ namespace vine::render {
   X(PFNGLUNIFORM1FPROC, Uniform1f)                                        \
   X(PFNGLUNIFORM2FPROC, Uniform2f)                                        \
   X(PFNGLUNIFORM3FPROC, Uniform3f)                                        \
+  X(PFNGLUNIFORM4FPROC, Uniform4f)                                        \
   X(PFNGLUNIFORM1FVPROC, Uniform1fv)                                      \
   X(PFNGLUNIFORM1IVPROC, Uniform1iv)                                      \
   X(PFNGLUNIFORM3FVPROC, Uniform3fv)                                      \

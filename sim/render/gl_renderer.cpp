@@ -1,12 +1,24 @@
-// The GL implementation of Renderer: one context, two programs (lit and
-// depth-only), a multisampled framebuffer resolved into a single-sample one
-// for read-back, and a depth texture for the sun's shadow map.
+// The GL implementation of Renderer: one context; programs for lit shading,
+// depth-only passes, FXAA and the fisheye remap; a multisampled framebuffer
+// resolved into a single-sample one for read-back; depth textures for the
+// sun's shadow map and the sky-occlusion map; a cube map for fisheye views.
+//
+// A frame: shadow map and sky map (depth from the sun and from straight
+// above, of the obstacles a cut-away keeps and the robot), then the opaque
+// pass (ground, obstacles cut by the clip plane, robot), then the
+// translucent pass with depth writes off (time-lapse ghosts oldest first,
+// the cap shell's far side then near side, translucent obstacles). A
+// fisheye camera draws that into the faces of a cube map around the eye,
+// only the parts of faces the image needs, then maps each output pixel's
+// direction through the equidistant formula.
 #include <GL/glcorearb.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstring>
+#include <numbers>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -24,6 +36,7 @@ namespace vine::render {
 namespace {
 
 constexpr int kMaxLights = 8;
+constexpr double kPi = std::numbers::pi;
 
 // Lit shading in linear space, sRGB in and out (pow 2.2 is close enough to
 // the sRGB curve for figures). Two-sided: normals are flipped towards the
@@ -34,11 +47,14 @@ layout(location = 1) in vec3 a_normal;
 layout(location = 2) in vec3 a_colour;
 uniform mat4 u_view_proj;
 uniform mat4 u_light_view_proj;
+uniform mat4 u_sky_view_proj;
 uniform float u_normal_offset;
+uniform float u_sky_offset;
 out vec3 v_world;
 out vec3 v_normal;
 out vec3 v_colour;
 out vec4 v_light;
+out vec4 v_sky;
 void main() {
   v_world = a_pos;
   v_normal = a_normal;
@@ -46,6 +62,7 @@ void main() {
   // Normal-offset shadow lookup: moving the sample point off the surface by a
   // texel or two removes shadow acne without a large depth bias.
   v_light = u_light_view_proj * vec4(a_pos + u_normal_offset * a_normal, 1.0);
+  v_sky = u_sky_view_proj * vec4(a_pos + u_sky_offset * a_normal, 1.0);
   gl_Position = u_view_proj * vec4(a_pos, 1.0);
 }
 )";
@@ -55,8 +72,17 @@ in vec3 v_world;
 in vec3 v_normal;
 in vec3 v_colour;
 in vec4 v_light;
+in vec4 v_sky;
 out vec4 o_colour;
 uniform vec3 u_eye;
+uniform int u_clip_on;
+uniform vec4 u_clip;
+uniform float u_alpha;
+uniform int u_shell;
+uniform int u_face;
+uniform int u_sky_on;
+uniform sampler2DShadow u_sky_map;
+uniform float u_sky_texel;
 uniform int u_has_sun;
 uniform int u_shadows;
 uniform vec3 u_sun_dir;
@@ -72,24 +98,29 @@ uniform vec3 u_light_dir[8];
 uniform vec3 u_light_colour[8];
 uniform float u_light_range[8];
 uniform float u_light_cos[8];
+uniform float u_light_cos_inner[8];
 uniform float u_grid_spacing;
 uniform vec3 u_grid_colour;
 
 vec3 toLinear(vec3 c) { return pow(max(c, vec3(0.0)), vec3(2.2)); }
 
-float sunVisibility() {
-  if (u_shadows == 0) return 1.0;
-  vec3 p = v_light.xyz / v_light.w * 0.5 + 0.5;
+// Four bilinear comparison taps `d` apart around the point's depth-map
+// position: a soft edge of about 2d + 1 texels for four fetches. Outside
+// the map: visible.
+float depthTest4(sampler2DShadow map, vec4 clip, float d) {
+  vec3 p = clip.xyz / clip.w * 0.5 + 0.5;
   if (p.x <= 0.0 || p.x >= 1.0 || p.y <= 0.0 || p.y >= 1.0 || p.z >= 1.0) return 1.0;
-  // Four bilinear comparison taps half a texel apart: a 3x3-texel soft edge
-  // for less than half the fetches of a 3x3 tap grid.
-  float s = 0.0;
-  s += texture(u_shadow_map, vec3(p.xy + vec2(-0.5, -0.5) * u_shadow_texel, p.z));
-  s += texture(u_shadow_map, vec3(p.xy + vec2(0.5, -0.5) * u_shadow_texel, p.z));
-  s += texture(u_shadow_map, vec3(p.xy + vec2(-0.5, 0.5) * u_shadow_texel, p.z));
-  s += texture(u_shadow_map, vec3(p.xy + vec2(0.5, 0.5) * u_shadow_texel, p.z));
+  float s = texture(map, vec3(p.xy + vec2(-d, -d), p.z)) + texture(map, vec3(p.xy + vec2(d, -d), p.z)) +
+            texture(map, vec3(p.xy + vec2(-d, d), p.z)) + texture(map, vec3(p.xy + vec2(d, d), p.z));
   return 0.25 * s;
 }
+
+// The sun's shadow map, taps half a texel apart (a 3x3-texel soft edge).
+float sunVisibility() { return u_shadows == 0 ? 1.0 : depthTest4(u_shadow_map, v_light, 0.5 * u_shadow_texel); }
+
+// Share of the sky fill that reaches this point: 1 in the open, low under a
+// roof, from the depth of the topmost surfaces seen from straight above.
+float skyVisibility() { return u_sky_on == 0 ? 1.0 : depthTest4(u_sky_map, v_sky, u_sky_texel); }
 
 vec3 shade(vec3 base, vec3 n, vec3 v, vec3 l, vec3 colour) {
   float ndl = max(dot(n, l), 0.0);
@@ -99,9 +130,13 @@ vec3 shade(vec3 base, vec3 n, vec3 v, vec3 l, vec3 colour) {
 }
 
 void main() {
+  if (u_clip_on != 0 && dot(u_clip.xyz, v_world) > u_clip.w) discard;
   vec3 n = normalize(v_normal);
   vec3 v = normalize(u_eye - v_world);
-  if (dot(n, v) < 0.0) n = -n;
+  float facing = dot(n, v);
+  // Translucent shells are drawn far side first, then near side.
+  if (u_face != 0 && facing * float(u_face) < 0.0) discard;
+  if (facing < 0.0) n = -n;
   vec3 base = toLinear(v_colour);
   if (u_grid_spacing > 0.0) {
     vec2 g = v_world.xy / u_grid_spacing;
@@ -113,7 +148,8 @@ void main() {
     base = mix(base, toLinear(u_grid_colour), 0.85 * line);
   }
   // Hemisphere fill: sky colour from above, a darker bounce from below.
-  vec3 fill = u_ambient * mix(vec3(0.30, 0.28, 0.26), toLinear(u_sky), 0.5 + 0.5 * n.z);
+  // Under cover (a tunnel roof) a tenth of it remains: light bounced in.
+  vec3 fill = u_ambient * mix(0.1, 1.0, skyVisibility()) * mix(vec3(0.30, 0.28, 0.26), toLinear(u_sky), 0.5 + 0.5 * n.z);
   vec3 c = base * fill;
   if (u_has_sun != 0) c += sunVisibility() * shade(base, n, v, -u_sun_dir, u_sun_colour);
   for (int i = 0; i < u_light_count; ++i) {
@@ -126,10 +162,13 @@ void main() {
     vec3 l = to_light / max(dist, 1e-6);
     float q = dist / u_light_range[i];
     float att = 1.0 / (1.0 + q * q);
-    if (u_light_type[i] == 2) att *= smoothstep(u_light_cos[i], u_light_cos[i] + 0.08, dot(-l, u_light_dir[i]));
+    if (u_light_type[i] == 2) att *= smoothstep(u_light_cos[i], u_light_cos_inner[i], dot(-l, u_light_dir[i]));
     c += att * shade(base, n, v, l, u_light_colour[i]);
   }
-  o_colour = vec4(pow(clamp(c, 0.0, 1.0), vec3(1.0 / 2.2)), 1.0);
+  // A thin clear shell seen edge-on crosses more material: opacity grows as
+  // 1 - (1 - alpha)^(1 / cos(incidence)), so the cap's outline shows.
+  float alpha = u_shell != 0 ? 1.0 - pow(1.0 - u_alpha, 1.0 / max(abs(facing), 0.08)) : u_alpha;
+  o_colour = vec4(pow(clamp(c, 0.0, 1.0), vec3(1.0 / 2.2)), alpha);
 }
 )";
 
@@ -178,11 +217,43 @@ void main() {
 constexpr const char* kDepthVertex = R"(#version 330 core
 layout(location = 0) in vec3 a_pos;
 uniform mat4 u_light_view_proj;
-void main() { gl_Position = u_light_view_proj * vec4(a_pos, 1.0); }
+out vec3 v_world;
+void main() {
+  v_world = a_pos;
+  gl_Position = u_light_view_proj * vec4(a_pos, 1.0);
+}
 )";
 
+// What a cut-away removes casts no shadow and does not roof the sky.
 constexpr const char* kDepthFragment = R"(#version 330 core
-void main() {}
+in vec3 v_world;
+uniform int u_clip_on;
+uniform vec4 u_clip;
+void main() {
+  if (u_clip_on != 0 && dot(u_clip.xyz, v_world) > u_clip.w) discard;
+}
+)";
+
+// Equidistant fisheye: the output pixel at distance r from the centre looks
+// along the direction at theta = r / f from the axis (eye space: x right,
+// y up, -z forward), fetched from the cube map around the eye. Vignetting
+// scales the linear intensity by cos(theta)^(4 k).
+constexpr const char* kFisheyeFragment = R"(#version 330 core
+uniform samplerCube u_cube;
+uniform vec2 u_centre;
+uniform float u_focal;
+uniform float u_vignetting;
+out vec4 o_colour;
+void main() {
+  vec2 d = gl_FragCoord.xy - u_centre;
+  float r = length(d);
+  float theta = r / u_focal;
+  if (theta >= 3.14159265) { o_colour = vec4(0.0, 0.0, 0.0, 1.0); return; }
+  vec2 u = r > 1e-6 ? d / r : vec2(0.0);
+  vec3 c = texture(u_cube, vec3(sin(theta) * u, -cos(theta))).rgb;
+  float fall = u_vignetting > 0.0 ? pow(max(cos(min(theta, 1.5707963)), 0.0), 4.0 * u_vignetting) : 1.0;
+  o_colour = vec4(c * pow(fall, 1.0 / 2.2), 1.0);
+}
 )";
 
 Eigen::Matrix4d lookAt(const Eigen::Vector3d& eye, const Eigen::Vector3d& target, const Eigen::Vector3d& up) {
@@ -236,13 +307,139 @@ void checkCamera(const Camera& cam) {
   if (cam.up.norm() < 1e-9 || f.normalized().cross(cam.up.normalized()).norm() < 1e-6) {
     throw std::invalid_argument(what + ": up is zero or parallel to the view direction");
   }
-  if (!(cam.fov_y_rad > 0.0 && cam.fov_y_rad < 3.1)) {
+  if (cam.lens == Lens::Rectilinear && !(cam.fov_y_rad > 0.0 && cam.fov_y_rad < 3.1)) {
     throw std::invalid_argument(what + ": vertical field of view must be in (0, 3.1) rad");
+  }
+  if (cam.lens == Lens::Fisheye && !(cam.fisheye_fov_rad > 0.0 && cam.fisheye_fov_rad < 2.0 * kPi)) {
+    throw std::invalid_argument(what + ": fisheye field of view must be in (0, 2 pi) rad");
+  }
+  if (!(cam.vignetting >= 0.0) || !std::isfinite(cam.vignetting)) {
+    throw std::invalid_argument(what + ": vignetting must be >= 0");
   }
   if (cam.near_m < 0.0 || cam.far_m < 0.0 || (cam.far_m > 0.0 && cam.far_m <= cam.near_m)) {
     throw std::invalid_argument(what + ": near/far must be >= 0 with far > near");
   }
+  if (cam.cutaway.mode == Cutaway::Mode::Translucent && !(cam.cutaway.opacity > 0.0 && cam.cutaway.opacity <= 1.0)) {
+    throw std::invalid_argument(what + ": cut-away opacity must be in (0, 1]");
+  }
 }
+
+// A cube-map face as GL samples it: for a direction d whose largest
+// component is along `forward`, s = right.d / forward.d and t = up.d /
+// forward.d (GL 4.5 core, table 8.19), in eye space.
+struct CubeFace {
+  GLenum target;
+  Eigen::Vector3d right, up, forward;
+};
+const std::array<CubeFace, 6>& cubeFaces() {
+  static const std::array<CubeFace, 6> faces{{
+      {GL_TEXTURE_CUBE_MAP_POSITIVE_X, -Eigen::Vector3d::UnitZ(), -Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitX()},
+      {GL_TEXTURE_CUBE_MAP_NEGATIVE_X, Eigen::Vector3d::UnitZ(), -Eigen::Vector3d::UnitY(), -Eigen::Vector3d::UnitX()},
+      {GL_TEXTURE_CUBE_MAP_POSITIVE_Y, Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitY()},
+      {GL_TEXTURE_CUBE_MAP_NEGATIVE_Y, Eigen::Vector3d::UnitX(), -Eigen::Vector3d::UnitZ(), -Eigen::Vector3d::UnitY()},
+      {GL_TEXTURE_CUBE_MAP_POSITIVE_Z, Eigen::Vector3d::UnitX(), -Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ()},
+      {GL_TEXTURE_CUBE_MAP_NEGATIVE_Z, -Eigen::Vector3d::UnitX(), -Eigen::Vector3d::UnitY(), -Eigen::Vector3d::UnitZ()},
+  }};
+  return faces;
+}
+
+// Pixel rectangle of a cube face that a fisheye image samples.
+struct FaceRect {
+  int x0 = 0, y0 = 0, x1 = -1, y1 = -1;  // inclusive; empty when x1 < x0
+  bool empty() const { return x1 < x0; }
+};
+
+// Which parts of which faces an equidistant image of w x h pixels with
+// focal length f [px/rad] reads. The part of a face inside the image is
+// bounded by the image border (as seen through the lens) and by the face's
+// own edges, so its bounding box is that of the border's directions on the
+// face (every 2 px) and of the face-edge points whose directions are in the
+// image; 2 texels more for the bilinear, seamless lookups.
+std::array<FaceRect, 6> neededFaceRects(int w, int h, double f, int n) {
+  std::array<FaceRect, 6> rects{};
+  const auto addTexel = [&](std::size_t face, double s, double t) {
+    const int xs = std::clamp(static_cast<int>(std::floor(s)), 0, n - 1);
+    const int ys = std::clamp(static_cast<int>(std::floor(t)), 0, n - 1);
+    FaceRect& rc = rects[face];
+    if (rc.empty()) {
+      rc = {xs, ys, xs, ys};
+      return;
+    }
+    rc.x0 = std::min(rc.x0, xs);
+    rc.y0 = std::min(rc.y0, ys);
+    rc.x1 = std::max(rc.x1, xs);
+    rc.y1 = std::max(rc.y1, ys);
+  };
+  // Output pixel -> eye-space direction (x right, y up, -z forward).
+  const auto directionOf = [&](double px, double py) -> Eigen::Vector3d {
+    const double dx = px - 0.5 * w, dy = py - 0.5 * h;
+    const double r = std::hypot(dx, dy);
+    const double theta = std::min(r / f, kPi);
+    if (r < 1e-9) return {0.0, 0.0, -1.0};
+    return {std::sin(theta) * dx / r, std::sin(theta) * dy / r, -std::cos(theta)};
+  };
+  const auto inImage = [&](const Eigen::Vector3d& d) {
+    const double theta = std::acos(std::clamp(-d.z() / d.norm(), -1.0, 1.0));
+    const double r = f * theta, phi = std::atan2(d.y(), d.x());
+    const double px = 0.5 * w + r * std::cos(phi), py = 0.5 * h + r * std::sin(phi);
+    return theta < kPi && px >= 0.0 && px <= w && py >= 0.0 && py <= h;
+  };
+  const auto addDirection = [&](const Eigen::Vector3d& d) {
+    int axis = 0;
+    d.cwiseAbs().maxCoeff(&axis);
+    const auto face = static_cast<std::size_t>(2 * axis + (d[axis] < 0.0 ? 1 : 0));
+    const CubeFace& cf = cubeFaces()[face];
+    const double fw = cf.forward.dot(d);
+    addTexel(face, 0.5 * (cf.right.dot(d) / fw + 1.0) * n, 0.5 * (cf.up.dot(d) / fw + 1.0) * n);
+  };
+  for (int x = 0; x <= w; x += 2) {
+    addDirection(directionOf(x, 0.0));
+    addDirection(directionOf(x, h));
+  }
+  for (int y = 0; y <= h; y += 2) {
+    addDirection(directionOf(0.0, y));
+    addDirection(directionOf(w, y));
+  }
+  constexpr int kEdgeSamples = 64;
+  for (std::size_t face = 0; face < 6; ++face) {
+    const CubeFace& cf = cubeFaces()[face];
+    if (inImage(cf.forward)) addTexel(face, 0.5 * n, 0.5 * n);
+    for (int k = 0; k <= kEdgeSamples; ++k) {
+      const double u = -1.0 + 2.0 * k / kEdgeSamples;
+      for (const auto& [a, b] : {std::pair{u, -1.0}, std::pair{u, 1.0}, std::pair{-1.0, u}, std::pair{1.0, u}}) {
+        if (inImage(cf.forward + a * cf.right + b * cf.up)) addTexel(face, 0.5 * (a + 1.0) * n, 0.5 * (b + 1.0) * n);
+      }
+    }
+  }
+  for (auto& rc : rects) {
+    if (rc.empty()) continue;
+    rc = {std::max(rc.x0 - 2, 0), std::max(rc.y0 - 2, 0), std::min(rc.x1 + 2, n - 1), std::min(rc.y1 + 2, n - 1)};
+  }
+  return rects;
+}
+
+// Index ranges of the geometry groups in the one uploaded index buffer.
+struct Range {
+  std::size_t first = 0;
+  std::size_t count = 0;
+};
+struct Ranges {
+  Range ground, obstacles, robot, cap_shell;
+  std::vector<Range> ghosts;
+};
+
+// What stays the same across the views of one frame (the six cube faces
+// of a fisheye frame share it).
+struct FrameSetup {
+  Ranges ranges;
+  std::optional<ClipPlane> clip;
+  bool translucent_obstacles = false;
+  double obstacle_opacity = 1.0;
+  double cap_opacity = 1.0;
+  std::vector<double> ghost_opacity;
+  double grid_spacing_m = 0.0;
+  Rgb grid_colour;
+};
 
 class GlRenderer final : public Renderer {
  public:
@@ -253,6 +450,7 @@ class GlRenderer final : public Renderer {
     lit_ = link(kLitVertex, kLitFragment);
     depth_ = link(kDepthVertex, kDepthFragment);
     fxaa_ = link(kScreenVertex, kFxaaFragment);
+    fisheye_ = link(kScreenVertex, kFisheyeFragment);
     createBuffers();
     createTargets();
   }
@@ -260,19 +458,17 @@ class GlRenderer final : public Renderer {
   ~GlRenderer() override {
     // Tear down with the context current; the context itself goes last.
     context_->makeCurrent();
-    gl_.DeleteProgram(lit_);
-    gl_.DeleteProgram(depth_);
-    gl_.DeleteProgram(fxaa_);
+    for (const GLuint p : {lit_, depth_, fxaa_, fisheye_}) gl_.DeleteProgram(p);
     gl_.DeleteVertexArrays(1, &screen_vao_);
     gl_.DeleteVertexArrays(1, &vao_);
     const GLuint buffers[] = {vbo_, ebo_};
     gl_.DeleteBuffers(2, buffers);
-    const GLuint fbos[] = {scene_fbo_, resolve_fbo_, shadow_fbo_};
-    gl_.DeleteFramebuffers(3, fbos);
-    const GLuint rbos[] = {scene_colour_rb_, scene_depth_, resolve_colour_};
-    gl_.DeleteRenderbuffers(3, rbos);
-    const GLuint textures[] = {shadow_tex_, scene_colour_tex_};
-    gl_.DeleteTextures(2, textures);
+    const GLuint fbos[] = {scene_fbo_, resolve_fbo_, shadow_fbo_, sky_fbo_, cube_fbo_};
+    gl_.DeleteFramebuffers(5, fbos);
+    const GLuint rbos[] = {scene_colour_rb_, scene_depth_, resolve_colour_, cube_depth_};
+    gl_.DeleteRenderbuffers(4, rbos);
+    const GLuint textures[] = {shadow_tex_, scene_colour_tex_, sky_tex_, cube_tex_};
+    gl_.DeleteTextures(4, textures);
   }
   GlRenderer(const GlRenderer&) = delete;
   GlRenderer& operator=(const GlRenderer&) = delete;
@@ -286,9 +482,17 @@ class GlRenderer final : public Renderer {
     if (!(scene.ambient >= 0.0) || !std::isfinite(scene.ambient)) {
       throw std::invalid_argument("scene ambient must be >= 0 and finite");
     }
-    const SceneGeometry geo = buildGeometry(scene, camera.hide_tip_cap);
+    const SceneGeometry geo = buildGeometry(scene, camera.inside_tip_cap);
+    FrameSetup fs;
+    fs.clip = cutawayPlane(camera.cutaway, scene, camera);
+    fs.translucent_obstacles = camera.cutaway.mode == Cutaway::Mode::Translucent;
+    fs.obstacle_opacity = camera.cutaway.opacity;
+    fs.cap_opacity = scene.robot.tip_cap ? scene.robot.tip_cap->opacity : 1.0;
+    for (const auto& g : scene.ghosts) fs.ghost_opacity.push_back(g.opacity);
+    fs.grid_spacing_m = scene.ground.grid_spacing_m;
+    fs.grid_colour = scene.ground.grid_colour;
     context_->makeCurrent();
-    upload(geo);
+    fs.ranges = upload(geo);
 
     // The sun: the first directional light, else a default one.
     Light sun;
@@ -311,7 +515,8 @@ class GlRenderer final : public Renderer {
     const bool draw_sun = scene.lights.empty() || have_sun;
 
     const Bounds& casters = geo.casters;
-    const bool shadows = options_.shadows && draw_sun && !casters.empty() && geo.objects.triangleCount() > 0;
+    const bool any_caster = !casters.empty() && (geo.robot.triangleCount() > 0 || geo.obstacles.triangleCount() > 0);
+    const bool shadows = options_.shadows && draw_sun && any_caster;
     Eigen::Matrix4d light_view_proj = Eigen::Matrix4d::Identity();
     double shadow_texel = 0.0;
     if (shadows) {
@@ -320,7 +525,23 @@ class GlRenderer final : public Renderer {
       const Eigen::Vector3d up = std::abs(sun_dir.z()) > 0.9 ? Eigen::Vector3d::UnitY() : Eigen::Vector3d::UnitZ();
       light_view_proj = ortho(r, r, 0.0, 4.0 * r) * lookAt(c - 2.0 * r * sun_dir, c, up);
       shadow_texel = 1.0 / options_.shadow_map_px;
-      drawShadowMap(geo, light_view_proj);
+      drawDepthMap(shadow_fbo_, options_.shadow_map_px, fs, light_view_proj);
+    }
+    // Sky occlusion: the topmost surfaces seen from straight above.
+    const bool sky = any_caster;
+    Eigen::Matrix4d sky_view_proj = Eigen::Matrix4d::Identity();
+    double sky_texel = 0.0, sky_offset = 0.0;
+    if (sky) {
+      const Eigen::Vector3d c = casters.centre();
+      const Eigen::Vector3d half = 0.5 * (casters.max_m - casters.min_m);
+      const double hw = std::max({half.x(), half.y(), 0.05}) + 0.05;
+      const double top = casters.max_m.z() + 1.0;
+      sky_view_proj = ortho(hw, hw, 0.0, top - casters.min_m.z() + 1.0) *
+                      lookAt(Eigen::Vector3d(c.x(), c.y(), top), Eigen::Vector3d(c.x(), c.y(), c.z()),
+                             Eigen::Vector3d::UnitY());
+      sky_texel = 1.0 / kSkyMapPx;
+      sky_offset = 2.0 * 2.0 * hw * sky_texel;
+      drawDepthMap(sky_fbo_, kSkyMapPx, fs, sky_view_proj);
     }
 
     // Main camera clip planes from the drawn geometry.
@@ -335,45 +556,43 @@ class GlRenderer final : public Renderer {
       near = std::clamp(0.5 * gap, 0.005, 1.0);
     }
     far = std::max(far, 2.0 * near);
-    const double aspect = static_cast<double>(width_) / height_;
-    const Eigen::Matrix4d view_proj =
-        perspective(camera.fov_y_rad, aspect, near, far) * lookAt(camera.eye_m, camera.target_m, camera.up);
 
-    gl_.BindFramebuffer(GL_FRAMEBUFFER, scene_fbo_);
-    gl_.Viewport(0, 0, width_, height_);
-    gl_.ClearColor(static_cast<float>(scene.background.r), static_cast<float>(scene.background.g),
-                   static_cast<float>(scene.background.b), 1.0f);
-    gl_.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    gl_.Enable(GL_DEPTH_TEST);
-    gl_.DepthFunc(GL_LESS);
-    gl_.Disable(GL_CULL_FACE);
     gl_.UseProgram(lit_);
-    setMatrix(lit_, "u_view_proj", view_proj);
     setMatrix(lit_, "u_light_view_proj", light_view_proj);
+    setMatrix(lit_, "u_sky_view_proj", sky_view_proj);
     gl_.Uniform1f(loc(lit_, "u_normal_offset"),
                   static_cast<float>(shadows ? 2.0 * std::max(casters.radius(), 0.05) * 2.0 * shadow_texel : 0.0));
+    gl_.Uniform1f(loc(lit_, "u_sky_offset"), f(sky_offset));
     gl_.Uniform3f(loc(lit_, "u_eye"), f(camera.eye_m.x()), f(camera.eye_m.y()), f(camera.eye_m.z()));
     gl_.Uniform1i(loc(lit_, "u_has_sun"), draw_sun ? 1 : 0);
     gl_.Uniform1i(loc(lit_, "u_shadows"), shadows ? 1 : 0);
+    gl_.Uniform1i(loc(lit_, "u_sky_on"), sky ? 1 : 0);
     gl_.Uniform3f(loc(lit_, "u_sun_dir"), f(sun_dir.x()), f(sun_dir.y()), f(sun_dir.z()));
     gl_.Uniform3f(loc(lit_, "u_sun_colour"), f(sun.colour.r * sun.intensity), f(sun.colour.g * sun.intensity),
                   f(sun.colour.b * sun.intensity));
     gl_.Uniform1f(loc(lit_, "u_shadow_texel"), f(shadow_texel));
+    gl_.Uniform1f(loc(lit_, "u_sky_texel"), f(sky_texel));
     gl_.Uniform1f(loc(lit_, "u_ambient"), f(scene.ambient));
     gl_.Uniform3f(loc(lit_, "u_sky"), f(scene.background.r), f(scene.background.g), f(scene.background.b));
     setLights(others);
     gl_.ActiveTexture(GL_TEXTURE0);
     gl_.BindTexture(GL_TEXTURE_2D, shadow_tex_);
     gl_.Uniform1i(loc(lit_, "u_shadow_map"), 0);
-    gl_.BindVertexArray(vao_);
+    gl_.ActiveTexture(GL_TEXTURE1);
+    gl_.BindTexture(GL_TEXTURE_2D, sky_tex_);
+    gl_.Uniform1i(loc(lit_, "u_sky_map"), 1);
+    gl_.ActiveTexture(GL_TEXTURE0);
+    const Rgb& bg = scene.background;
+    const Eigen::Matrix4d view = lookAt(camera.eye_m, camera.target_m, camera.up);
 
-    gl_.Uniform1f(loc(lit_, "u_grid_spacing"), 0.0f);
-    drawRange(objects_first_, geo.objects.indices.size());
-    if (!geo.ground.indices.empty()) {
-      gl_.Uniform1f(loc(lit_, "u_grid_spacing"), f(scene.ground.grid_spacing_m));
-      const Rgb& g = scene.ground.grid_colour;
-      gl_.Uniform3f(loc(lit_, "u_grid_colour"), f(g.r), f(g.g), f(g.b));
-      drawRange(0, geo.ground.indices.size());
+    if (camera.lens == Lens::Rectilinear) {
+      const double aspect = static_cast<double>(width_) / height_;
+      gl_.BindFramebuffer(GL_FRAMEBUFFER, scene_fbo_);
+      gl_.Viewport(0, 0, width_, height_);
+      clear(bg);
+      drawView(perspective(camera.fov_y_rad, aspect, near, far) * view, fs);
+    } else {
+      drawFisheye(camera, view, near, far, fs, bg);
     }
 
     Image image = readBack();
@@ -382,6 +601,9 @@ class GlRenderer final : public Renderer {
   }
 
  private:
+  static constexpr int kSkyMapPx = 1024;
+  static constexpr int kMaxCubeFacePx = 2048;
+
   static float f(double v) { return static_cast<float>(v); }
 
   std::string glString(GLenum name) {
@@ -396,11 +618,24 @@ class GlRenderer final : public Renderer {
     gl_.UniformMatrix4fv(loc(program, name), 1, GL_FALSE, a.data());
   }
 
+  void setClip(GLuint program, const std::optional<ClipPlane>& clip) {
+    gl_.Uniform1i(loc(program, "u_clip_on"), clip ? 1 : 0);
+    if (clip) {
+      gl_.Uniform4f(loc(program, "u_clip"), f(clip->normal.x()), f(clip->normal.y()), f(clip->normal.z()),
+                    f(clip->offset_m));
+    }
+  }
+
+  void clear(const Rgb& bg) {
+    gl_.ClearColor(f(bg.r), f(bg.g), f(bg.b), 1.0f);
+    gl_.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  }
+
   void setLights(const std::vector<const Light*>& lights) {
     const int n = std::min(static_cast<int>(lights.size()), kMaxLights);
     std::array<GLint, kMaxLights> type{};
     std::array<float, 3 * kMaxLights> pos{}, dir{}, col{};
-    std::array<float, kMaxLights> range{}, cosine{};
+    std::array<float, kMaxLights> range{}, cosine{}, cosine_inner{};
     for (int i = 0; i < n; ++i) {
       const Light& l = *lights[static_cast<std::size_t>(i)];
       const auto k = static_cast<std::size_t>(i);
@@ -421,7 +656,9 @@ class GlRenderer final : public Renderer {
       col[3 * k + 1] = f(l.colour.g * l.intensity);
       col[3 * k + 2] = f(l.colour.b * l.intensity);
       range[k] = f(l.range_m);
+      // Full intensity inside half the cone angle, fading to zero at its edge.
       cosine[k] = f(std::cos(l.cone_half_angle_rad));
+      cosine_inner[k] = f(std::cos(0.5 * l.cone_half_angle_rad));
     }
     gl_.Uniform1i(loc(lit_, "u_light_count"), n);
     gl_.Uniform1iv(loc(lit_, "u_light_type"), kMaxLights, type.data());
@@ -430,6 +667,7 @@ class GlRenderer final : public Renderer {
     gl_.Uniform3fv(loc(lit_, "u_light_colour"), kMaxLights, col.data());
     gl_.Uniform1fv(loc(lit_, "u_light_range"), kMaxLights, range.data());
     gl_.Uniform1fv(loc(lit_, "u_light_cos"), kMaxLights, cosine.data());
+    gl_.Uniform1fv(loc(lit_, "u_light_cos_inner"), kMaxLights, cosine_inner.data());
   }
 
   GLuint compile(GLenum type, const char* source) {
@@ -481,6 +719,29 @@ class GlRenderer final : public Renderer {
                               reinterpret_cast<const void*>(static_cast<std::uintptr_t>(3 * a * sizeof(float))));
     }
     gl_.BindVertexArray(0);
+    gl_.GenVertexArrays(1, &screen_vao_);
+  }
+
+  // A depth texture with comparison sampling, and a framebuffer drawing into it.
+  void createDepthMap(int side, GLuint& tex, GLuint& fbo, const char* what) {
+    gl_.GenTextures(1, &tex);
+    gl_.BindTexture(GL_TEXTURE_2D, tex);
+    gl_.TexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, side, side, 0, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT,
+                   nullptr);
+    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_BORDER);
+    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_BORDER);
+    const float border[] = {1.0f, 1.0f, 1.0f, 1.0f};
+    gl_.TexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, border);
+    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
+    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
+    gl_.GenFramebuffers(1, &fbo);
+    gl_.BindFramebuffer(GL_FRAMEBUFFER, fbo);
+    gl_.FramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, tex, 0);
+    gl_.DrawBuffer(GL_NONE);
+    gl_.ReadBuffer(GL_NONE);
+    requireComplete(what);
   }
 
   void createTargets() {
@@ -505,7 +766,6 @@ class GlRenderer final : public Renderer {
       gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
       gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
       gl_.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, scene_colour_tex_, 0);
-      gl_.GenVertexArrays(1, &screen_vao_);
     } else {
       gl_.GenRenderbuffers(1, &scene_colour_rb_);
       gl_.BindRenderbuffer(GL_RENDERBUFFER, scene_colour_rb_);
@@ -529,25 +789,38 @@ class GlRenderer final : public Renderer {
     if (options_.shadow_map_px < 16 || options_.shadow_map_px > 8192) {
       throw std::invalid_argument("render options: shadow map size must be in 16..8192");
     }
-    gl_.GenTextures(1, &shadow_tex_);
-    gl_.BindTexture(GL_TEXTURE_2D, shadow_tex_);
-    gl_.TexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, options_.shadow_map_px, options_.shadow_map_px, 0,
-                   GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, nullptr);
-    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_BORDER);
-    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_BORDER);
-    const float border[] = {1.0f, 1.0f, 1.0f, 1.0f};
-    gl_.TexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, border);
-    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
-    gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
-    gl_.GenFramebuffers(1, &shadow_fbo_);
-    gl_.BindFramebuffer(GL_FRAMEBUFFER, shadow_fbo_);
-    gl_.FramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, shadow_tex_, 0);
-    gl_.DrawBuffer(GL_NONE);
-    gl_.ReadBuffer(GL_NONE);
-    requireComplete("shadow map");
+    createDepthMap(options_.shadow_map_px, shadow_tex_, shadow_fbo_, "shadow map");
+    createDepthMap(kSkyMapPx, sky_tex_, sky_fbo_, "sky map");
     gl_.BindFramebuffer(GL_FRAMEBUFFER, 0);
+  }
+
+  // The cube map of a fisheye view, n x n per face (re)made when n changes.
+  void ensureCube(int n) {
+    if (n == cube_px_) return;
+    if (cube_fbo_ != 0) {
+      gl_.DeleteFramebuffers(1, &cube_fbo_);
+      gl_.DeleteRenderbuffers(1, &cube_depth_);
+      gl_.DeleteTextures(1, &cube_tex_);
+    }
+    gl_.GenTextures(1, &cube_tex_);
+    gl_.BindTexture(GL_TEXTURE_CUBE_MAP, cube_tex_);
+    for (const CubeFace& face : cubeFaces()) {
+      gl_.TexImage2D(face.target, 0, GL_RGBA8, n, n, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+    }
+    gl_.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    gl_.TexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    for (const GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R}) {
+      gl_.TexParameteri(GL_TEXTURE_CUBE_MAP, wrap, GL_CLAMP_TO_EDGE);
+    }
+    gl_.GenRenderbuffers(1, &cube_depth_);
+    gl_.BindRenderbuffer(GL_RENDERBUFFER, cube_depth_);
+    gl_.RenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, n, n);
+    gl_.GenFramebuffers(1, &cube_fbo_);
+    gl_.BindFramebuffer(GL_FRAMEBUFFER, cube_fbo_);
+    gl_.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, cube_depth_);
+    gl_.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, cubeFaces()[0].target, cube_tex_, 0);
+    requireComplete("fisheye cube face");
+    cube_px_ = n;
   }
 
   void requireComplete(const char* what) {
@@ -559,33 +832,45 @@ class GlRenderer final : public Renderer {
     }
   }
 
-  // Ground first, then objects, in one vertex and one index buffer.
-  void upload(const SceneGeometry& geo) {
-    std::vector<float> vertices = geo.ground.vertices;
-    vertices.insert(vertices.end(), geo.objects.vertices.begin(), geo.objects.vertices.end());
-    std::vector<std::uint32_t> indices = geo.ground.indices;
-    const auto base = static_cast<std::uint32_t>(geo.ground.vertexCount());
-    indices.reserve(indices.size() + geo.objects.indices.size());
-    for (const auto i : geo.objects.indices) indices.push_back(i + base);
-    objects_first_ = geo.ground.indices.size();
+  // Every group in one vertex and one index buffer.
+  Ranges upload(const SceneGeometry& geo) {
+    std::vector<float> vertices;
+    std::vector<std::uint32_t> indices;
+    const auto append = [&](const MeshBuffer& m) {
+      const auto base = static_cast<std::uint32_t>(vertices.size() / MeshBuffer::kFloatsPerVertex);
+      Range r{indices.size(), m.indices.size()};
+      vertices.insert(vertices.end(), m.vertices.begin(), m.vertices.end());
+      for (const auto i : m.indices) indices.push_back(i + base);
+      return r;
+    };
+    Ranges r;
+    r.ground = append(geo.ground);
+    r.obstacles = append(geo.obstacles);
+    r.robot = append(geo.robot);
+    r.cap_shell = append(geo.cap_shell);
+    for (const auto& g : geo.ghosts) r.ghosts.push_back(append(g));
     gl_.BindVertexArray(vao_);
     gl_.BindBuffer(GL_ARRAY_BUFFER, vbo_);
     gl_.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(float)), vertices.data(),
                    GL_STREAM_DRAW);
     gl_.BufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size() * sizeof(std::uint32_t)),
                    indices.data(), GL_STREAM_DRAW);
+    return r;
   }
 
-  void drawRange(std::size_t first, std::size_t count) {
-    if (count == 0) return;
-    gl_.DrawElements(GL_TRIANGLES, static_cast<GLsizei>(count), GL_UNSIGNED_INT,
-                     reinterpret_cast<const void*>(static_cast<std::uintptr_t>(first * sizeof(std::uint32_t))));
+  void draw(const Range& r) {
+    if (r.count == 0) return;
+    gl_.DrawElements(GL_TRIANGLES, static_cast<GLsizei>(r.count), GL_UNSIGNED_INT,
+                     reinterpret_cast<const void*>(static_cast<std::uintptr_t>(r.first * sizeof(std::uint32_t))));
   }
 
-  // Depth of the objects from the sun; the ground only receives shadows.
-  void drawShadowMap(const SceneGeometry& geo, const Eigen::Matrix4d& light_view_proj) {
-    gl_.BindFramebuffer(GL_FRAMEBUFFER, shadow_fbo_);
-    gl_.Viewport(0, 0, options_.shadow_map_px, options_.shadow_map_px);
+  // Depth of what casts shadows and roofs the sky: the robot, and the
+  // obstacles unless they are drawn translucent, cut by the clip plane.
+  void drawDepthMap(GLuint fbo, int side, const FrameSetup& fs, const Eigen::Matrix4d& view_proj) {
+    gl_.BindFramebuffer(GL_FRAMEBUFFER, fbo);
+    gl_.Viewport(0, 0, side, side);
+    gl_.Disable(GL_SCISSOR_TEST);
+    gl_.DepthMask(GL_TRUE);
     gl_.Clear(GL_DEPTH_BUFFER_BIT);
     gl_.Enable(GL_DEPTH_TEST);
     gl_.DepthFunc(GL_LESS);
@@ -593,10 +878,118 @@ class GlRenderer final : public Renderer {
     gl_.Enable(GL_POLYGON_OFFSET_FILL);
     gl_.PolygonOffset(1.5f, 2.0f);
     gl_.UseProgram(depth_);
-    setMatrix(depth_, "u_light_view_proj", light_view_proj);
+    setMatrix(depth_, "u_light_view_proj", view_proj);
     gl_.BindVertexArray(vao_);
-    drawRange(objects_first_, geo.objects.indices.size());
+    if (!fs.translucent_obstacles) {
+      setClip(depth_, fs.clip);
+      draw(fs.ranges.obstacles);
+    }
+    setClip(depth_, std::nullopt);
+    draw(fs.ranges.robot);
     gl_.Disable(GL_POLYGON_OFFSET_FILL);
+  }
+
+  // One view into the bound framebuffer: the opaque pass, then the
+  // translucent one. The lit program's per-frame uniforms are set.
+  void drawView(const Eigen::Matrix4d& view_proj, const FrameSetup& fs) {
+    gl_.Enable(GL_DEPTH_TEST);
+    gl_.DepthFunc(GL_LESS);
+    gl_.Disable(GL_CULL_FACE);
+    gl_.DepthMask(GL_TRUE);
+    gl_.Disable(GL_BLEND);
+    gl_.UseProgram(lit_);
+    gl_.BindVertexArray(vao_);
+    setMatrix(lit_, "u_view_proj", view_proj);
+    const GLint alpha = loc(lit_, "u_alpha"), shell = loc(lit_, "u_shell"), face = loc(lit_, "u_face");
+    gl_.Uniform1f(alpha, 1.0f);
+    gl_.Uniform1i(shell, 0);
+    gl_.Uniform1i(face, 0);
+    setClip(lit_, std::nullopt);
+    if (fs.ranges.ground.count > 0) {
+      gl_.Uniform1f(loc(lit_, "u_grid_spacing"), f(fs.grid_spacing_m));
+      gl_.Uniform3f(loc(lit_, "u_grid_colour"), f(fs.grid_colour.r), f(fs.grid_colour.g), f(fs.grid_colour.b));
+      draw(fs.ranges.ground);
+    }
+    gl_.Uniform1f(loc(lit_, "u_grid_spacing"), 0.0f);
+    draw(fs.ranges.robot);
+    if (!fs.translucent_obstacles) {
+      setClip(lit_, fs.clip);
+      draw(fs.ranges.obstacles);
+      setClip(lit_, std::nullopt);
+    }
+
+    gl_.Enable(GL_BLEND);
+    gl_.BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    gl_.DepthMask(GL_FALSE);
+    // Ghosts sit a little behind the current body where they coincide with
+    // it (the proximal body does not move), so the body stays crisp there.
+    gl_.Enable(GL_POLYGON_OFFSET_FILL);
+    gl_.PolygonOffset(1.0f, 4.0f);
+    gl_.Uniform1i(face, 1);
+    for (std::size_t i = 0; i < fs.ranges.ghosts.size(); ++i) {
+      gl_.Uniform1f(alpha, f(fs.ghost_opacity[i]));
+      draw(fs.ranges.ghosts[i]);
+    }
+    gl_.Disable(GL_POLYGON_OFFSET_FILL);
+    const auto shellPass = [&](const Range& r, double opacity, bool thin) {
+      gl_.Uniform1f(alpha, f(opacity));
+      gl_.Uniform1i(shell, thin ? 1 : 0);
+      gl_.Uniform1i(face, -1);
+      draw(r);
+      gl_.Uniform1i(face, 1);
+      draw(r);
+    };
+    shellPass(fs.ranges.cap_shell, fs.cap_opacity, true);
+    if (fs.translucent_obstacles) shellPass(fs.ranges.obstacles, fs.obstacle_opacity, false);
+    gl_.Uniform1i(shell, 0);
+    gl_.Uniform1i(face, 0);
+    gl_.DepthMask(GL_TRUE);
+    gl_.Disable(GL_BLEND);
+  }
+
+  // The cube faces the image needs, scissored to the needed part, then the
+  // equidistant remap into the scene target.
+  void drawFisheye(const Camera& camera, const Eigen::Matrix4d& view, double near, double far, const FrameSetup& fs,
+                   const Rgb& bg) {
+    const double focal = 0.5 * width_ / (0.5 * camera.fisheye_fov_rad);  // [px/rad]
+    // A face spans 90 degrees: 2 f pixels across match the image's sampling at its centre.
+    const int n = std::clamp(static_cast<int>(std::ceil(2.0 * focal)), 16, kMaxCubeFacePx);
+    ensureCube(n);
+    const auto rects = neededFaceRects(width_, height_, focal, n);
+    const Eigen::Matrix4d proj = perspective(0.5 * kPi, 1.0, near, far);
+    gl_.BindFramebuffer(GL_FRAMEBUFFER, cube_fbo_);
+    gl_.Viewport(0, 0, n, n);
+    for (std::size_t i = 0; i < 6; ++i) {
+      if (rects[i].empty()) continue;
+      const CubeFace& cf = cubeFaces()[i];
+      gl_.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, cf.target, cube_tex_, 0);
+      const FaceRect& rc = rects[i];
+      gl_.Enable(GL_SCISSOR_TEST);
+      gl_.Scissor(rc.x0, rc.y0, rc.x1 - rc.x0 + 1, rc.y1 - rc.y0 + 1);
+      gl_.DepthMask(GL_TRUE);
+      clear(bg);
+      Eigen::Matrix4d face = Eigen::Matrix4d::Identity();
+      face.block<1, 3>(0, 0) = cf.right.transpose();
+      face.block<1, 3>(1, 0) = cf.up.transpose();
+      face.block<1, 3>(2, 0) = -cf.forward.transpose();
+      drawView(proj * face * view, fs);
+    }
+    gl_.Disable(GL_SCISSOR_TEST);
+
+    gl_.BindFramebuffer(GL_FRAMEBUFFER, scene_fbo_);
+    gl_.Viewport(0, 0, width_, height_);
+    gl_.Disable(GL_DEPTH_TEST);
+    gl_.Enable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
+    gl_.UseProgram(fisheye_);
+    gl_.ActiveTexture(GL_TEXTURE0);
+    gl_.BindTexture(GL_TEXTURE_CUBE_MAP, cube_tex_);
+    gl_.Uniform1i(loc(fisheye_, "u_cube"), 0);
+    gl_.Uniform2f(loc(fisheye_, "u_centre"), f(0.5 * width_), f(0.5 * height_));
+    gl_.Uniform1f(loc(fisheye_, "u_focal"), f(focal));
+    gl_.Uniform1f(loc(fisheye_, "u_vignetting"), f(camera.vignetting));
+    gl_.BindVertexArray(screen_vao_);
+    gl_.DrawArrays(GL_TRIANGLES, 0, 3);
+    gl_.BindTexture(GL_TEXTURE_CUBE_MAP, 0);
   }
 
   // Scene target -> resolve target (blit, or the FXAA pass), then read.
@@ -639,12 +1032,14 @@ class GlRenderer final : public Renderer {
   RenderOptions options_;
   Antialiasing aa_ = Antialiasing::Fxaa;  // as built (Msaa4 may fall back to Fxaa)
   std::string description_;
-  GLuint lit_ = 0, depth_ = 0, fxaa_ = 0;
+  GLuint lit_ = 0, depth_ = 0, fxaa_ = 0, fisheye_ = 0;
   GLuint vao_ = 0, vbo_ = 0, ebo_ = 0, screen_vao_ = 0;
   GLuint scene_fbo_ = 0, scene_colour_rb_ = 0, scene_colour_tex_ = 0, scene_depth_ = 0;
   GLuint resolve_fbo_ = 0, resolve_colour_ = 0;
   GLuint shadow_fbo_ = 0, shadow_tex_ = 0;
-  std::size_t objects_first_ = 0;
+  GLuint sky_fbo_ = 0, sky_tex_ = 0;
+  GLuint cube_fbo_ = 0, cube_tex_ = 0, cube_depth_ = 0;
+  int cube_px_ = 0;  // side of the cube map's faces, 0 before the first fisheye frame
 };
 
 }  // namespace

@@ -70,13 +70,19 @@ struct RenderGround {
 // The rigid camera cap of the archaeology robot (paper, "Camera Mount
 // Design": bullet-shaped, inner diameter 10.4 cm, clear, with an LED strip
 // around the camera). It sits over the tip: a sleeve of length_m minus the
-// nose behind the tip, then a rounded nose of nose_m ahead of it.
+// nose behind the tip, then a rounded nose of nose_m ahead of it. Drawn as a
+// clear shell (translucent, more opaque where it is seen edge-on) with two
+// opaque rims of rim_m: the sleeve's open end and the mount ring where the
+// sleeve meets the nose.
 struct TipCap {
   double inner_diameter_m = 0.104;  // [m] paper value
   double wall_m = 0.003;            // [m] shell thickness (not given in the paper)
   double length_m = 0.15;           // [m] sleeve + nose (not given in the paper)
   double nose_m = 0.07;             // [m] nose length, <= length_m (not given in the paper)
+  double rim_m = 0.006;             // [m] width of each opaque rim band (not given in the paper)
+  double opacity = 0.22;            // [-] shell opacity seen face-on, in (0, 1]
   Rgb colour{0.80, 0.88, 0.92};
+  Rgb rim_colour{0.25, 0.27, 0.30};
 };
 
 // The robot base (pressure vessel with the spool): a cylinder, axis local z.
@@ -137,11 +143,19 @@ struct Overlay {
 };
 std::vector<std::string> overlayLines(const Overlay& overlay);
 
+// The body at an earlier time, drawn over the scene for a time-lapse:
+// translucent (opacity in (0, 1]), without its base station.
+struct GhostRobot {
+  RenderRobot robot;
+  double opacity = 0.5;  // [-]
+};
+
 struct RenderScene {
   std::vector<Primitive> primitives;
   std::vector<RenderMesh> meshes;
   RenderGround ground;
   RenderRobot robot;
+  std::vector<GhostRobot> ghosts;  // drawn oldest first
   std::vector<Light> lights;  // empty: one default sun; at most 8 are used
   double ambient = 0.30;      // [-] sky fill light strength
   Rgb background{0.72, 0.80, 0.88};

@@ -237,7 +237,7 @@ Rgb actuatorColour(double pressure_pa, double pressure_max_pa) {
   return {empty.r + t * (full.r - empty.r), empty.g + t * (full.g - empty.g), empty.b + t * (full.b - empty.b)};
 }
 
-void appendRobot(const RenderRobot& robot, bool hide_tip_cap, MeshBuffer& out) {
+void appendRobot(const RenderRobot& robot, MeshBuffer& out, MeshBuffer* cap_shell) {
   if (robot.base) {
     requireFinitePose(robot.base->pose, "base station");
     requirePositive(robot.base->radius_m, "base station radius");
@@ -293,24 +293,35 @@ void appendRobot(const RenderRobot& robot, bool hide_tip_cap, MeshBuffer& out) {
     }
   }
 
-  if (robot.tip_cap && !hide_tip_cap) {
+  if (robot.tip_cap) {
     const TipCap& cap = *robot.tip_cap;
     requirePositive(cap.inner_diameter_m, "tip cap inner diameter");
     requirePositive(cap.length_m, "tip cap length");
+    if (!(cap.opacity > 0.0 && cap.opacity <= 1.0)) throw std::invalid_argument("tip cap opacity must be in (0, 1]");
     const RenderPose& tip = robot.frames.back();
     const Eigen::Matrix3d r = tip.orientation.normalized().toRotationMatrix();
     const double ro = 0.5 * cap.inner_diameter_m + std::max(cap.wall_m, 0.0);
     // Bullet nose: a half ellipsoid of length nose_m; the sleeve takes the rest.
     const double nose = std::min(std::max(cap.nose_m, 1e-3), cap.length_m);
     const double sleeve = cap.length_m - nose;
-    std::vector<ProfilePoint> profile{{-sleeve, ro, 0.0, 1.0}};
-    for (int k = 0; k <= 8; ++k) {
-      const double a = 0.5 * kPi * k / 8.0;
-      const double x = nose * std::sin(a), rad = ro * std::cos(a);
-      // Ellipse normal ~ (x / a^2, r / b^2).
-      profile.push_back({x, rad, x / (nose * nose), rad / (ro * ro)});
+    if (cap_shell != nullptr) {
+      std::vector<ProfilePoint> profile{{-sleeve, ro, 0.0, 1.0}};
+      for (int k = 0; k <= 8; ++k) {
+        const double a = 0.5 * kPi * k / 8.0;
+        const double x = nose * std::sin(a), rad = ro * std::cos(a);
+        // Ellipse normal ~ (x / a^2, r / b^2).
+        profile.push_back({x, rad, x / (nose * nose), rad / (ro * ro)});
+      }
+      addRevolution(*cap_shell, tip.position_m, r.col(0), r.col(1), r.col(2), profile, 32, cap.colour);
     }
-    addRevolution(out, tip.position_m, r.col(0), r.col(1), r.col(2), profile, 32, cap.colour);
+    // The rims: bands just outside the shell at the sleeve's open end and at
+    // the mount ring where the sleeve meets the nose.
+    const double band = std::clamp(cap.rim_m, 1e-4, 0.5 * std::max(sleeve, 2e-4));
+    const double rr = ro * 1.01;
+    for (const double x0 : {-sleeve, -band}) {
+      addRevolution(out, tip.position_m, r.col(0), r.col(1), r.col(2), {{x0, rr, 0.0, 1.0}, {x0 + band, rr, 0.0, 1.0}},
+                    32, cap.rim_colour);
+    }
   }
 }
 
@@ -367,12 +378,30 @@ void appendMesh(const RenderMesh& m, MeshBuffer& out) {
   }
 }
 
-SceneGeometry buildGeometry(const RenderScene& scene, bool hide_tip_cap) {
+std::size_t SceneGeometry::triangleCount() const {
+  std::size_t n = ground.triangleCount() + obstacles.triangleCount() + robot.triangleCount() + cap_shell.triangleCount();
+  for (const auto& g : ghosts) n += g.triangleCount();
+  return n;
+}
+
+SceneGeometry buildGeometry(const RenderScene& scene, bool inside_tip_cap) {
   SceneGeometry g;
-  for (const auto& p : scene.primitives) appendPrimitive(p, g.objects);
-  for (const auto& m : scene.meshes) appendMesh(m, g.objects);
-  appendRobot(scene.robot, hide_tip_cap, g.objects);
-  for (std::size_t i = 0; i < g.objects.vertexCount(); ++i) g.casters.add(g.objects.position(i));
+  for (const auto& p : scene.primitives) appendPrimitive(p, g.obstacles);
+  for (const auto& m : scene.meshes) appendMesh(m, g.obstacles);
+  appendRobot(scene.robot, g.robot, inside_tip_cap ? nullptr : &g.cap_shell);
+  for (std::size_t i = 0; i < scene.ghosts.size(); ++i) {
+    const GhostRobot& ghost = scene.ghosts[i];
+    if (!(ghost.opacity > 0.0 && ghost.opacity <= 1.0)) {
+      throw std::invalid_argument("ghost robot " + std::to_string(i) + ": opacity must be in (0, 1]");
+    }
+    RenderRobot body = ghost.robot;
+    body.base.reset();
+    body.tip_cap.reset();
+    appendRobot(body, g.ghosts.emplace_back(), nullptr);
+  }
+  for (const MeshBuffer* m : {&g.obstacles, &g.robot, &g.cap_shell}) {
+    for (std::size_t i = 0; i < m->vertexCount(); ++i) g.casters.add(m->position(i));
+  }
 
   if (scene.ground.visible) {
     if (!std::isfinite(scene.ground.height_m)) throw std::invalid_argument("ground height must be finite");

@@ -44,9 +44,11 @@ struct TubeSample {
 };
 std::vector<TubeSample> sampleCentreline(const std::vector<RenderPose>& frames);
 
-// Appends the robot: main tube with a rounded tip, three actuator tubes
-// coloured by pressure, the tip cap (unless hidden) and the base station.
-void appendRobot(const RenderRobot& robot, bool hide_tip_cap, MeshBuffer& out);
+// Appends the robot to `opaque`: main tube with a rounded tip, three
+// actuator tubes coloured by pressure, the base station and the tip cap's
+// rims; the cap's clear bullet shell goes to `cap_shell` (not drawn when
+// null: a camera inside the cap looks through it).
+void appendRobot(const RenderRobot& robot, MeshBuffer& opaque, MeshBuffer* cap_shell);
 void appendPrimitive(const Primitive& p, MeshBuffer& out);
 void appendMesh(const RenderMesh& m, MeshBuffer& out);
 
@@ -54,14 +56,19 @@ void appendMesh(const RenderMesh& m, MeshBuffer& out);
 // red-orange at or above the maximum.
 Rgb actuatorColour(double pressure_pa, double pressure_max_pa);
 
+// The scene in the groups the renderer draws differently.
 struct SceneGeometry {
-  MeshBuffer ground;   // one quad; the shader draws the grid on it
-  MeshBuffer objects;  // everything else
-  Bounds casters;      // bounds of `objects` (for the shadow map)
+  MeshBuffer ground;     // one quad; the shader draws the grid on it
+  MeshBuffer obstacles;  // primitives and meshes: what a cut-away removes or fades
+  MeshBuffer robot;      // body, actuators, base station, cap rims: opaque, never cut
+  MeshBuffer cap_shell;  // the clear cap: translucent
+  std::vector<MeshBuffer> ghosts;  // one per RenderScene::ghosts entry, same order
+  Bounds casters;        // bounds of obstacles and robot (for the shadow and sky maps)
+  std::size_t triangleCount() const;  // all groups
 };
 // Validates the scene (std::invalid_argument naming the bad item) and
 // tessellates it. The ground quad is centred under the objects and reaches
 // well past them (at least 10 m, or 4 bounding radii).
-SceneGeometry buildGeometry(const RenderScene& scene, bool hide_tip_cap);
+SceneGeometry buildGeometry(const RenderScene& scene, bool inside_tip_cap);
 
 }  // namespace vine::render

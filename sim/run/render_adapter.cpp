@@ -1,8 +1,12 @@
 #include "sim/run/render_adapter.h"
 
+#include <algorithm>
 #include <cstdint>
 #include <limits>
+#include <stdexcept>
 #include <variant>
+
+#include <fmt/format.h>
 
 namespace vine::sim {
 namespace {
@@ -36,6 +40,8 @@ RenderSceneBase renderSceneBase(const scenes::Scene& scene) {
   rs.ground.height_m = scene.ground.height_m;
   rs.ground.grid_spacing_m = 0.5;
   for (const auto& o : scene.obstacles) {
+    DrawnObstacle& drawn = out.obstacles.emplace_back();
+    drawn.name = o.name;
     if (o.patch) {
       render::Primitive p;
       p.name = o.name;
@@ -45,6 +51,7 @@ RenderSceneBase renderSceneBase(const scenes::Scene& scene) {
       p.pose.position_m = {0.5 * (o.patch->max_m.x() + o.patch->min_m.x()),
                            0.5 * (o.patch->max_m.y() + o.patch->min_m.y()), scene.ground.height_m};
       p.colour = {0.86, 0.76, 0.52};
+      drawn.primitives.push_back(rs.primitives.size());
       rs.primitives.push_back(p);
     }
     for (const auto& b : o.bodies) {
@@ -53,6 +60,7 @@ RenderSceneBase renderSceneBase(const scenes::Scene& scene) {
       std::size_t mesh = kNone;
       const auto add = [&](render::PrimitiveShape shape) -> render::Primitive& {
         prim = rs.primitives.size();
+        drawn.primitives.push_back(prim);
         render::Primitive& p = rs.primitives.emplace_back();
         p.shape = shape;
         p.name = b.name;
@@ -76,6 +84,7 @@ RenderSceneBase renderSceneBase(const scenes::Scene& scene) {
         rm.pose = pose(b.pose);
         rm.colour = colour;
         mesh = rs.meshes.size();
+        drawn.meshes.push_back(mesh);
         rs.meshes.push_back(std::move(rm));
       }
       // Planes are the ground's business: an obstacle plane is not drawn.
@@ -88,26 +97,17 @@ RenderSceneBase renderSceneBase(const scenes::Scene& scene) {
   return out;
 }
 
-render::RenderScene renderFrame(const RenderSceneBase& base, const scenes::Scene& scene, const Scenario& scenario,
-                                bool overlay) {
-  render::RenderScene rs = base.scene;
-  const auto dyn = scenario.dynamicPoses();
-  for (std::size_t i = 0; i < dyn.size() && i < base.dynamic_primitive.size(); ++i) {
-    if (base.dynamic_primitive[i] != kNone) rs.primitives[base.dynamic_primitive[i]].pose = pose(dyn[i]);
-    if (base.dynamic_mesh[i] != kNone) rs.meshes[base.dynamic_mesh[i]].pose = pose(dyn[i]);
-  }
-
+RenderSnapshot captureSnapshot(const scenes::Scene& scene, const Scenario& scenario) {
+  RenderSnapshot snap;
   const Twin& twin = scenario.twin();
   const VineBody& body = twin.body().body();
-  const auto& robot = scene.robot.body;
-  render::RenderRobot& r = rs.robot;
-  r.body_radius_m = robot.body_radius_m;
-  r.actuator_radius_m = robot.actuator_radius_m;
-  r.actuator_angle_rad = robot.actuator_angles_rad;
-  r.actuator_pressure_pa = twin.station().p_act_pa;
-  r.actuator_pressure_max_pa = robot.steering_pressure_max_pa;
+  snap.time_s = twin.time();
+  snap.step = twin.steps();
+  snap.grown_length_m = body.grownLength();
+  snap.body_pressure_pa = twin.station().p_body_pa;
+  snap.actuator_pressure_pa = twin.station().p_act_pa;
   // Centreline frames: the base point, every piece's centre, the tip end.
-  r.frames.push_back(pose(scene.robot_base));
+  snap.frames.push_back(pose(scene.robot_base));
   const BodyState state = body.capture();
   for (const auto& piece : state.pieces) {
     const auto& k = piece.kinematics;
@@ -115,11 +115,27 @@ render::RenderScene renderFrame(const RenderSceneBase& base, const scenes::Scene
     f.position_m = {k.position_m[0], k.position_m[1], k.position_m[2]};
     f.orientation = Eigen::Quaterniond(k.orientation_xyzw[3], k.orientation_xyzw[0], k.orientation_xyzw[1],
                                        k.orientation_xyzw[2]);
-    r.frames.push_back(f);
+    snap.frames.push_back(f);
   }
-  render::RenderPose tip = r.frames.back();
+  render::RenderPose tip = snap.frames.back();
   tip.position_m = body.tipPosition();
-  r.frames.push_back(tip);
+  snap.frames.push_back(tip);
+  for (const auto& p : scenario.dynamicPoses()) snap.dynamic_poses.push_back(pose(p));
+  snap.obstacles = scenario.outcomes();
+  return snap;
+}
+
+namespace {
+
+render::RenderRobot robotOf(const scenes::Scene& scene, const RenderSnapshot& snap) {
+  const auto& robot = scene.robot.body;
+  render::RenderRobot r;
+  r.body_radius_m = robot.body_radius_m;
+  r.actuator_radius_m = robot.actuator_radius_m;
+  r.actuator_angle_rad = robot.actuator_angles_rad;
+  r.actuator_pressure_pa = snap.actuator_pressure_pa;
+  r.actuator_pressure_max_pa = robot.steering_pressure_max_pa;
+  r.frames = snap.frames;
   if (robot.tip_cap.present) {
     render::TipCap cap;
     cap.inner_diameter_m = robot.tip_cap.inner_diameter_m;
@@ -137,17 +153,53 @@ render::RenderScene renderFrame(const RenderSceneBase& base, const scenes::Scene
   station.pose.position_m = scene.robot_base.position_m - axis * (0.5 * station.length_m);
   station.pose.orientation = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis);
   r.base = station;
+  return r;
+}
 
+}  // namespace
+
+render::RenderScene renderFrame(const RenderSceneBase& base, const scenes::Scene& scene, const RenderSnapshot& snap,
+                                bool overlay) {
+  render::RenderScene rs = base.scene;
+  for (std::size_t i = 0; i < snap.dynamic_poses.size() && i < base.dynamic_primitive.size(); ++i) {
+    if (base.dynamic_primitive[i] != kNone) rs.primitives[base.dynamic_primitive[i]].pose = snap.dynamic_poses[i];
+    if (base.dynamic_mesh[i] != kNone) rs.meshes[base.dynamic_mesh[i]].pose = snap.dynamic_poses[i];
+  }
+  rs.robot = robotOf(scene, snap);
   if (overlay) {
     render::Overlay ov;
-    ov.time_s = twin.time();
-    ov.grown_length_m = body.grownLength();
-    ov.body_pressure_pa = twin.station().p_body_pa;
-    ov.actuator_pressure_pa = twin.station().p_act_pa;
-    for (const auto& o : scenario.outcomes()) {
+    ov.time_s = snap.time_s;
+    ov.grown_length_m = snap.grown_length_m;
+    ov.body_pressure_pa = snap.body_pressure_pa;
+    ov.actuator_pressure_pa = snap.actuator_pressure_pa;
+    for (const auto& o : snap.obstacles) {
       ov.obstacles.push_back({o.name, o.knocked_over > 0 ? "knocked over" : (o.passed ? "passed" : "pending")});
     }
     rs.overlay = ov;
+  }
+  return rs;
+}
+
+render::RenderScene renderFrame(const RenderSceneBase& base, const scenes::Scene& scene, const Scenario& scenario,
+                                bool overlay) {
+  return renderFrame(base, scene, captureSnapshot(scene, scenario), overlay);
+}
+
+render::RenderScene timeLapseFrame(const RenderSceneBase& base, const scenes::Scene& scene,
+                                   const std::vector<const RenderSnapshot*>& snaps, bool overlay) {
+  if (snaps.empty()) throw std::invalid_argument("time-lapse: no times");
+  render::RenderScene rs = renderFrame(base, scene, *snaps.back(), overlay);
+  const std::size_t ghosts = snaps.size() - 1;
+  for (std::size_t i = 0; i < ghosts; ++i) {
+    render::GhostRobot g;
+    g.robot = robotOf(scene, *snaps[i]);
+    g.opacity = ghosts == 1 ? 0.5 : 0.25 + 0.5 * static_cast<double>(i) / static_cast<double>(ghosts - 1);
+    rs.ghosts.push_back(std::move(g));
+  }
+  if (overlay && rs.overlay) {
+    std::string times = "bodies at t =";
+    for (const auto* s : snaps) times += fmt::format(" {:.1f}", s->time_s);
+    rs.overlay->extra_lines.push_back(times + " s");
   }
   return rs;
 }
@@ -162,9 +214,52 @@ std::vector<render::CameraSpec> cameraSpecs(const scenes::Scene& scene) {
     s.target_m = c.look_at_m;
     s.up = c.up;
     s.fov_y_rad = c.fov_y_rad;
+    if (c.lens == scenes::CameraLens::Rectilinear) s.lens = render::Lens::Rectilinear;
+    if (c.lens == scenes::CameraLens::Fisheye) s.lens = render::Lens::Fisheye;
+    s.fisheye_fov_rad = c.fisheye_fov_rad;
+    using M = scenes::CameraCutaway::Mode;
+    using R = render::Cutaway::Mode;
+    const M m = c.cutaway.mode;
+    s.cutaway.mode = m == M::Section ? R::Section : m == M::Roof ? R::Roof : m == M::Translucent ? R::Translucent : R::None;
+    s.cutaway.point_m = c.cutaway.point_m;
+    s.cutaway.normal = c.cutaway.normal;
+    s.cutaway.height_m = c.cutaway.height_m;
+    s.cutaway.opacity = c.cutaway.opacity;
     out.push_back(s);
   }
   return out;
+}
+
+render::Bounds obstacleBounds(const RenderSceneBase& base, const render::RenderScene& frame, const std::string& name) {
+  render::Bounds b;
+  for (const auto& o : base.obstacles) {
+    if (o.name != name) continue;
+    render::RenderScene part;
+    for (const auto i : o.primitives) part.primitives.push_back(frame.primitives.at(i));
+    for (const auto i : o.meshes) part.meshes.push_back(frame.meshes.at(i));
+    b.add(render::sceneBounds(part));
+  }
+  return b;
+}
+
+render::Camera sceneCamera(const std::string& name, const render::RenderScene& frame, const RenderSceneBase& base,
+                           const std::vector<render::CameraSpec>& named, double aspect) {
+  const bool builtin = name == "auto" || name == "overview" || name == "tip";
+  const bool is_named = std::any_of(named.begin(), named.end(), [&](const auto& s) { return s.name == name; });
+  const bool is_obstacle =
+      std::any_of(base.obstacles.begin(), base.obstacles.end(), [&](const auto& o) { return o.name == name; });
+  if (is_named || builtin || !is_obstacle) {
+    try {
+      return render::selectCamera(name, frame, named, aspect);
+    } catch (const std::invalid_argument& e) {
+      if (is_named || builtin) throw;
+      std::string known = e.what();
+      known.pop_back();  // the closing parenthesis
+      for (const auto& o : base.obstacles) known += ", " + o.name;
+      throw std::invalid_argument(known + ")");
+    }
+  }
+  return render::obstacleCamera(name, obstacleBounds(base, frame, name), frame, aspect);
 }
 
 }  // namespace vine::sim

@@ -1,4 +1,5 @@
-vinesim_add_test(test_render render/offscreen_context_test.cpp render/golden_image_test.cpp render/camera_test.cpp render/scene_mesh_test.cpp render/png_test.cpp render/renderer_input_test.cpp render/video_test.cpp)
+vinesim_add_test(test_render render/offscreen_context_test.cpp render/golden_image_test.cpp render/camera_test.cpp render/scene_mesh_test.cpp render/png_test.cpp render/renderer_input_test.cpp render/video_test.cpp
+               render/fisheye_test.cpp render/figure_test.cpp)
 target_link_libraries(test_render PRIVATE vine_render)
 vinesim_add_test(test_build_info build_info_test.cpp)
 target_link_libraries(test_build_info PRIVATE vine_sim vine_scenes)
@@ -13,3 +14,8 @@ target_compile_definitions(test_render_decoupled PRIVATE VINESIM_SOURCE_DIR="${P
 vinesim_add_test(test_pass_window pass_window_test.cpp)
 target_link_libraries(test_pass_window PRIVATE vine_sim vine_scenes)
 target_compile_definitions(test_pass_window PRIVATE VINESIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# Figures (issue 17): cut-away views of the Chavin ducts, time-lapses, the
+# render states a run keeps.
+vinesim_add_test(test_figures cutaway_test.cpp timelapse_test.cpp render_record_test.cpp)
+target_link_libraries(test_figures PRIVATE vine_sim vine_scenes vine_render)
+target_compile_definitions(test_figures PRIVATE VINESIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

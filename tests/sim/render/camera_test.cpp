@@ -62,7 +62,7 @@ TEST(Camera, TipCameraLooksAlongTheTipAndRollsWithIt) {
   EXPECT_NEAR(c.fov_y_rad, 2.0 * std::numbers::pi / 3.0, 1e-12);
   ASSERT_TRUE(c.headlight.has_value());
   EXPECT_EQ(c.headlight->type, LightType::Spot);
-  EXPECT_TRUE(c.hide_tip_cap);
+  EXPECT_TRUE(c.inside_tip_cap);
 }
 
 TEST(Camera, TipCameraNeedsARobot) {

@@ -69,7 +69,7 @@ TEST(RobotMesh, BodyRingsHaveTheBodyRadius) {
   RenderRobot robot = fixtures::arcRobot({0.0, 0.0, 0.0}, 0.5, 0.8, 8);
   robot.body_radius_m = 0.04;
   MeshBuffer mesh;
-  appendRobot(robot, false, mesh);
+  appendRobot(robot, mesh, nullptr);
   // The first 24 vertices are the base ring of the main tube.
   const Eigen::Vector3d c = robot.frames.front().position_m;
   for (std::size_t i = 0; i < 24; ++i) EXPECT_NEAR((mesh.position(i) - c).norm(), 0.04, 1e-6);
@@ -88,7 +88,7 @@ TEST(RobotMesh, ActuatorSitsAtItsAngleAroundTheBody) {
   }
   robot.actuator_angle_rad = {0.5 * std::numbers::pi, 0.5 * std::numbers::pi, 0.5 * std::numbers::pi};
   MeshBuffer mesh;
-  appendRobot(robot, false, mesh);
+  appendRobot(robot, mesh, nullptr);
   // Vertices of the first actuator ring follow the body: skip the body
   // (5 rings x 24, disc 25, dome 7 x 24), then 10 actuator vertices.
   const std::size_t first = 5 * 24 + 25 + 7 * 24;

@@ -1,0 +1,74 @@
+#include "sim/render/footprint.h"
+
+#include <algorithm>
+
+#include <fmt/format.h>
+
+#include "sim/render/scene_mesh.h"
+
+namespace vine::render {
+
+namespace {
+
+double cross(const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
+}
+
+Outline outlineOf(const std::string& name, const MeshBuffer& m) {
+  std::vector<Eigen::Vector2d> pts;
+  pts.reserve(m.vertexCount());
+  for (std::size_t i = 0; i < m.vertexCount(); ++i) pts.push_back(m.position(i).head<2>());
+  return {name, convexHull(std::move(pts))};
+}
+
+}  // namespace
+
+std::vector<Eigen::Vector2d> convexHull(std::vector<Eigen::Vector2d> p) {
+  std::sort(p.begin(), p.end(), [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
+  });
+  p.erase(std::unique(p.begin(), p.end()), p.end());
+  if (p.size() < 3) return p;
+  std::vector<Eigen::Vector2d> hull(2 * p.size());
+  std::size_t k = 0;
+  for (const auto& q : p) {  // lower hull
+    while (k >= 2 && cross(hull[k - 2], hull[k - 1], q) <= 0.0) --k;
+    hull[k++] = q;
+  }
+  for (std::size_t i = p.size() - 1, lower = k + 1; i-- > 0;) {  // upper hull
+    while (k >= lower && cross(hull[k - 2], hull[k - 1], p[i]) <= 0.0) --k;
+    hull[k++] = p[i];
+  }
+  hull.resize(k - 1);  // the last point is the first
+  return hull;
+}
+
+std::vector<Outline> planOutlines(const RenderScene& scene) {
+  std::vector<Outline> out;
+  const auto keep = [&](Outline o) {
+    if (o.points_m.size() >= 3) out.push_back(std::move(o));
+  };
+  for (const auto& p : scene.primitives) {
+    MeshBuffer m;
+    appendPrimitive(p, m);
+    keep(outlineOf(p.name, m));
+  }
+  for (const auto& mesh : scene.meshes) {
+    MeshBuffer m;
+    appendMesh(mesh, m);
+    keep(outlineOf(mesh.name, m));
+  }
+  return out;
+}
+
+void writeOutlinesCsv(std::ostream& out, const std::vector<Outline>& outlines, const std::string& scene_name) {
+  out << "# plan-view outlines of the obstacles of " << scene_name
+      << " (convex hulls, world frame); one block per object\n# x_m,y_m\n";
+  for (const auto& o : outlines) {
+    out << "# " << o.name << "\n";
+    for (const auto& p : o.points_m) out << fmt::format("{:.4f},{:.4f}\n", p.x(), p.y());
+    out << fmt::format("{:.4f},{:.4f}\n\n", o.points_m.front().x(), o.points_m.front().y());
+  }
+}
+
+}  // namespace vine::render
