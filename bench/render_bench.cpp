@@ -1,8 +1,12 @@
 // Render cost for a scene the size of the RoboSoft 2018 course: a 9.5 m robot
 // of 400 links (2.4 cm each) through a sand pit, an aperture wall, three
 // stairs and four cylinders, at 1280x720 with shadows and FXAA on llvmpipe.
-// Target (issue 6): <= 100 ms per frame. Also the pieces of a frame: CPU
-// tessellation alone, the frame without shadows/MSAA, and PNG encoding at the
+// Targets: <= 100 ms wall per frame with shadows (BM_RenderCourse/1/1);
+// <= 1 s wall for a 6-panel figure drawn after the run (BM_PanelFigure:
+// contexts, the six views, composition and the PNG, as `vinesim render
+// --panel --run DIR` does them). Also the pieces of a frame: CPU
+// tessellation alone, the frame without shadows/MSAA, the fisheye and
+// rectilinear tip camera, a cut-away frame, and PNG encoding at the
 // frame-sequence and figure levels.
 #include <benchmark/benchmark.h>
 
@@ -13,6 +17,7 @@
 #include <numbers>
 
 #include "sim/render/camera.h"
+#include "sim/render/figure.h"
 #include "sim/render/png_writer.h"
 #include "sim/render/renderer.h"
 #include "sim/render/scene_mesh.h"
@@ -118,14 +123,65 @@ void BM_RenderCourse(benchmark::State& state) {
 BENCHMARK(BM_RenderCourse)->ArgNames({"shadows", "aa"})->Args({1, 1})->Args({1, 2})->Args({1, 0})->Args({0, 0})
     ->Unit(benchmark::kMillisecond)->UseRealTime();
 
+// lens: 0 rectilinear, 1 fisheye (the default tip camera: a cube map of the
+// faces the image needs, then the equidistant remap).
 void BM_TipCameraCourse(benchmark::State& state) {
   const RenderScene scene = courseScene();
   auto renderer = makeRenderer(Backend::OSMesa, 1280, 720);
-  const Camera cam = tipCamera(scene, 1280.0 / 720.0);
+  const Camera cam = tipCamera(scene, 1280.0 / 720.0, state.range(0) != 0 ? Lens::Fisheye : Lens::Rectilinear);
   benchmark::DoNotOptimize(renderer->render(scene, cam));
   for (auto _ : state) benchmark::DoNotOptimize(renderer->render(scene, cam));
 }
-BENCHMARK(BM_TipCameraCourse)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_TipCameraCourse)->ArgName("fisheye")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The overview with a roof cut-away (the Chavin figures' mode): the clip
+// plane costs a discard per obstacle fragment.
+void BM_CutawayCourse(benchmark::State& state) {
+  const RenderScene scene = courseScene();
+  auto renderer = makeRenderer(Backend::OSMesa, 1280, 720);
+  Camera cam = overviewCamera(scene, 1280.0 / 720.0);
+  cam.cutaway.mode = state.range(0) == 0 ? Cutaway::Mode::Roof : Cutaway::Mode::Translucent;
+  benchmark::DoNotOptimize(renderer->render(scene, cam));
+  for (auto _ : state) benchmark::DoNotOptimize(renderer->render(scene, cam));
+}
+BENCHMARK(BM_CutawayCourse)->ArgName("translucent")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+Bounds boundsOfNamed(const RenderScene& scene, const std::string& name) {
+  RenderScene part;
+  for (const auto& p : scene.primitives) {
+    if (p.name.rfind(name, 0) == 0) part.primitives.push_back(p);
+  }
+  return sceneBounds(part);
+}
+
+// A 6-panel figure after the run, as the CLI draws it from kept states:
+// the overview across the top (1932 x 644) and five 640 x 360 cells (four
+// obstacle close-ups, the fisheye tip camera), the two contexts made inside
+// the timing, composed, labelled and written as a figure PNG.
+void BM_PanelFigure(benchmark::State& state) {
+  const RenderScene scene = courseScene();
+  const auto file = std::filesystem::temp_directory_path() / "vinesim_bench_panel.png";
+  const PanelLayout layout = panelLayout(6, 640, 360, 3, true);
+  for (auto _ : state) {
+    auto wide = makeRenderer(Backend::OSMesa, layout.cells[0].w, layout.cells[0].h);
+    auto cell = makeRenderer(Backend::OSMesa, 640, 360);
+    std::vector<Image> images;
+    std::vector<std::string> labels;
+    images.push_back(wide->render(scene, overviewCamera(scene, static_cast<double>(layout.cells[0].w) / layout.cells[0].h)));
+    labels.emplace_back("(a) overview, end, t = 160.0 s");
+    const char* obstacles[] = {"sand", "wall", "stair", "cylinder"};
+    for (const char* name : obstacles) {
+      images.push_back(cell->render(scene, obstacleCamera(name, boundsOfNamed(scene, name), scene, 640.0 / 360.0)));
+      labels.push_back(panelLetter(labels.size()) + " " + name + ", passed at t = 80.0 s");
+    }
+    images.push_back(cell->render(scene, tipCamera(scene, 640.0 / 360.0)));
+    labels.emplace_back("(f) tip, end");
+    writePng(file, composePanels(layout, images, labels), kPngLevelFigure);
+  }
+  state.counters["figure_px"] = static_cast<double>(layout.width_px) * layout.height_px;
+  std::filesystem::remove(file);
+}
+BENCHMARK(BM_PanelFigure)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(5);
 
 void BM_TessellateCourse(benchmark::State& state) {
   const RenderScene scene = courseScene();

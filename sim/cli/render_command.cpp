@@ -245,17 +245,57 @@ struct Drawing {
   std::optional<render::Lens> lens;
 };
 
+// An automatic obstacle close-up (a name that is neither a scene camera nor
+// a built-in) sees through the walls as the scene's overview does.
 render::Camera viewCamera(const Drawing& d, const std::string& name, const render::RenderScene& frame, double aspect) {
   render::Camera cam = sim::sceneCamera(name, frame, d.base, d.named, aspect);
+  const bool named = std::any_of(d.named.begin(), d.named.end(), [&](const auto& c) { return c.name == name; });
+  const bool builtin = name == "auto" || name == "overview" || name == "tip";
+  if (!named && !builtin) {
+    for (const auto& c : d.named) {
+      if (c.name == "overview") cam.cutaway = c.cutaway;
+    }
+  }
   if (d.cutaway && !cam.inside_tip_cap) cam.cutaway = *d.cutaway;
   if (d.lens) cam.lens = *d.lens;
   return cam;
 }
 
+// How much wider than high the scene looks from this camera (its bounds'
+// corners on the image plane's axes): a course far longer than wide asks
+// for an overview across the whole top of a panel figure.
+double projectedAspect(const render::Camera& cam, const render::RenderScene& frame) {
+  const render::Bounds b = render::sceneBounds(frame);
+  if (b.empty()) return 1.0;
+  const Eigen::Vector3d f = (cam.target_m - cam.eye_m).normalized();
+  const Eigen::Vector3d s = f.cross(cam.up).normalized();
+  const Eigen::Vector3d u = s.cross(f);
+  double s0 = 1e300, s1 = -1e300, u0 = 1e300, u1 = -1e300;
+  for (int i = 0; i < 8; ++i) {
+    const Eigen::Vector3d c((i & 1) ? b.max_m.x() : b.min_m.x(), (i & 2) ? b.max_m.y() : b.min_m.y(),
+                            (i & 4) ? b.max_m.z() : b.min_m.z());
+    s0 = std::min(s0, c.dot(s));
+    s1 = std::max(s1, c.dot(s));
+    u0 = std::min(u0, c.dot(u));
+    u1 = std::max(u1, c.dot(u));
+  }
+  return (s1 - s0) / std::max(u1 - u0, 1e-6);
+}
+
+// fit: the camera's direction kept, moved to frame the whole scene in this
+// image (the overview across a wide panel).
 render::Image drawView(const Drawing& d, RendererPool& pool, const std::string& camera,
-                       const sim::RenderSnapshot& snap, int w, int h, bool overlay) {
+                       const sim::RenderSnapshot& snap, int w, int h, bool overlay, bool fit = false) {
   const auto frame = sim::renderFrame(d.base, d.scene, snap, overlay);
-  return pool.get(w, h).render(frame, viewCamera(d, camera, frame, static_cast<double>(w) / h));
+  const double aspect = static_cast<double>(w) / h;
+  render::Camera cam = viewCamera(d, camera, frame, aspect);
+  if (fit && cam.lens == render::Lens::Rectilinear) {
+    // A long view from afar: a narrow field flattens the perspective, so the
+    // far end of a course is drawn near the size of the near end.
+    cam.fov_y_rad = std::min(cam.fov_y_rad, 0.4);
+    cam = render::fitToBounds(cam, render::sceneBounds(frame), aspect);
+  }
+  return pool.get(w, h).render(frame, cam);
 }
 
 // Replays the scene once, keeping the snapshots the views need.
@@ -484,15 +524,23 @@ int renderScene(const RenderCommandOptions& o) {
   RendererPool pool(backend);
   try {
     if (o.panel) {
-      const bool wide_first = views.front().camera == "overview" && views.size() > 1;
+      // An overview of a long course spans the top row, at the course's
+      // aspect (2:1 to 4:1); a compact scene's overview is one cell.
+      double aspect = 1.0;
+      if (views.front().camera == "overview" && views.size() > 1) {
+        const auto frame = sim::renderFrame(d.base, scene, *resolved.front().snap, false);
+        aspect = projectedAspect(viewCamera(d, "overview", frame, 16.0 / 9.0), frame);
+      }
+      const bool wide_first = aspect >= 2.0;
       const std::size_t grid = views.size() - (wide_first ? 1 : 0);
       const int columns = o.columns > 0 ? o.columns : automaticColumns(grid);
-      const auto layout = render::panelLayout(views.size(), size->w, size->h, columns, wide_first);
+      const auto layout = render::panelLayout(views.size(), size->w, size->h, columns, wide_first, std::min(aspect, 4.0));
       std::vector<render::Image> images;
       std::vector<std::string> labels;
       for (std::size_t i = 0; i < views.size(); ++i) {
         const auto& cell = layout.cells[i];
-        images.push_back(drawView(d, pool, views[i].camera, *resolved[i].snap, cell.w, cell.h, o.overlay));
+        const bool fit = wide_first && i == 0;
+        images.push_back(drawView(d, pool, views[i].camera, *resolved[i].snap, cell.w, cell.h, o.overlay, fit));
         labels.push_back(render::panelLetter(i) + " " + views[i].camera + ", " + resolved[i].when);
       }
       render::writePng(out, render::composePanels(layout, images, labels), render::kPngLevelFigure);

@@ -76,6 +76,30 @@ Camera frameBounds(std::string name, const Bounds& bounds, double aspect, double
   return cam;
 }
 
+Camera fitToBounds(const Camera& view, const Bounds& box, double aspect, double margin) {
+  if (!(aspect > 0.0)) throw std::invalid_argument("camera framing: aspect must be positive");
+  if (box.empty()) return view;
+  const Eigen::Vector3d f = (view.target_m - view.eye_m).normalized();
+  const Eigen::Vector3d s = f.cross(view.up).normalized();
+  const Eigen::Vector3d u = s.cross(f);
+  const double tan_y = (1.0 - margin) * std::tan(0.5 * view.fov_y_rad);
+  const double tan_x = (1.0 - margin) * aspect * std::tan(0.5 * view.fov_y_rad);
+  const Eigen::Vector3d c = box.centre();
+  // A corner at offset p from the centre is in view from eye = c - d f when
+  // |p.s| <= (d + p.f) tan_x and |p.u| <= (d + p.f) tan_y.
+  double d = 0.0;
+  for (int i = 0; i < 8; ++i) {
+    const Eigen::Vector3d corner((i & 1) ? box.max_m.x() : box.min_m.x(), (i & 2) ? box.max_m.y() : box.min_m.y(),
+                                 (i & 4) ? box.max_m.z() : box.min_m.z());
+    const Eigen::Vector3d p = corner - c;
+    d = std::max({d, std::abs(p.dot(s)) / tan_x - p.dot(f), std::abs(p.dot(u)) / tan_y - p.dot(f)});
+  }
+  Camera cam = view;
+  cam.target_m = c;
+  cam.eye_m = c - std::max(d, 0.05) * f;
+  return cam;
+}
+
 Camera autoFrameRobot(const RenderScene& scene, double aspect) {
   return frameBounds("auto", robotBounds(scene.robot), aspect);
 }

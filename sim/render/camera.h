@@ -101,6 +101,12 @@ Bounds sceneBounds(const RenderScene& scene);
 Camera frameBounds(std::string name, const Bounds& bounds, double aspect, double azimuth_rad = -2.2,
                    double elevation_rad = 0.55, double fov_y_rad = 0.75);
 
+// The camera's view direction and field kept, its eye moved along it so
+// that the box (all eight corners) just fits this aspect with `margin`
+// (a fraction of the half field) to spare, looking at the box's centre: an
+// overview fitted to a wide panel. Rectilinear cameras only.
+Camera fitToBounds(const Camera& view, const Bounds& box, double aspect, double margin = 0.05);
+
 // "auto": frames the whole robot. "overview": frames robot and scene.
 Camera autoFrameRobot(const RenderScene& scene, double aspect);
 Camera overviewCamera(const RenderScene& scene, double aspect);

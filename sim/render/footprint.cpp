@@ -45,8 +45,13 @@ std::vector<Eigen::Vector2d> convexHull(std::vector<Eigen::Vector2d> p) {
 
 std::vector<Outline> planOutlines(const RenderScene& scene) {
   std::vector<Outline> out;
+  // A terrain patch is drawn twice (its surface and its body): one outline.
   const auto keep = [&](Outline o) {
-    if (o.points_m.size() >= 3) out.push_back(std::move(o));
+    if (o.points_m.size() < 3) return;
+    const bool repeat = std::any_of(out.begin(), out.end(), [&](const Outline& e) {
+      return e.name == o.name && e.points_m == o.points_m;
+    });
+    if (!repeat) out.push_back(std::move(o));
   };
   for (const auto& p : scene.primitives) {
     MeshBuffer m;

@@ -908,7 +908,11 @@ class GlRenderer final : public Renderer {
     if (fs.ranges.ground.count > 0) {
       gl_.Uniform1f(loc(lit_, "u_grid_spacing"), f(fs.grid_spacing_m));
       gl_.Uniform3f(loc(lit_, "u_grid_colour"), f(fs.grid_colour.r), f(fs.grid_colour.g), f(fs.grid_colour.b));
+      // Slightly behind: a floor laid on the ground (a duct's) hides the grid.
+      gl_.Enable(GL_POLYGON_OFFSET_FILL);
+      gl_.PolygonOffset(1.0f, 2.0f);
       draw(fs.ranges.ground);
+      gl_.Disable(GL_POLYGON_OFFSET_FILL);
     }
     gl_.Uniform1f(loc(lit_, "u_grid_spacing"), 0.0f);
     draw(fs.ranges.robot);

@@ -144,10 +144,14 @@ struct Overlay {
 std::vector<std::string> overlayLines(const Overlay& overlay);
 
 // The body at an earlier time, drawn over the scene for a time-lapse:
-// translucent (opacity in (0, 1]), without its base station.
+// translucent (opacity in (0, 1]), without its base station. A tip mark is
+// an opaque band around the body where its tip was then, so that growth
+// along one path (where the later body covers the earlier ones) still shows
+// each time, as the tip in a stroboscopic photo.
 struct GhostRobot {
   RenderRobot robot;
-  double opacity = 0.5;  // [-]
+  double opacity = 0.5;          // [-]
+  std::optional<Rgb> tip_mark;   // colour of the band; none: no band
 };
 
 struct RenderScene {

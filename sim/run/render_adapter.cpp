@@ -193,7 +193,10 @@ render::RenderScene timeLapseFrame(const RenderSceneBase& base, const scenes::Sc
   for (std::size_t i = 0; i < ghosts; ++i) {
     render::GhostRobot g;
     g.robot = robotOf(scene, *snaps[i]);
-    g.opacity = ghosts == 1 ? 0.5 : 0.25 + 0.5 * static_cast<double>(i) / static_cast<double>(ghosts - 1);
+    const double age = ghosts == 1 ? 1.0 : static_cast<double>(i) / static_cast<double>(ghosts - 1);
+    g.opacity = 0.25 + 0.5 * age;
+    // Tip marks from deep blue (oldest) to amber (the last ghost).
+    g.tip_mark = render::Rgb{0.10 + 0.85 * age, 0.25 + 0.45 * age, 0.70 - 0.60 * age};
     rs.ghosts.push_back(std::move(g));
   }
   if (overlay && rs.overlay) {

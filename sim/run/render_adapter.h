@@ -63,7 +63,8 @@ render::RenderScene renderFrame(const RenderSceneBase& base, const scenes::Scene
 
 // A time-lapse: the last snapshot's frame with the bodies of the earlier
 // ones drawn over it as ghosts, fading with age (opacity 0.25 for the
-// oldest rising to 0.75 for the one before the last; the last is opaque).
+// oldest rising to 0.75 for the one before the last; the last is opaque),
+// each with a tip mark (render_scene.h) from deep blue (oldest) to amber.
 // `snaps` oldest first, at least one.
 render::RenderScene timeLapseFrame(const RenderSceneBase& base, const scenes::Scene& scene,
                                    const std::vector<const RenderSnapshot*>& snaps, bool overlay);

@@ -4,8 +4,13 @@
 // when the cut-away is off: a mask test (robotVisibility).
 #include <gtest/gtest.h>
 
-#include <algorithm>
+#include <unistd.h>
 
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+
+#include "scenes/diagnostic.h"
 #include "sim/render/renderer.h"
 #include "tests/sim/figure_scenes.h"
 
@@ -104,6 +109,25 @@ TEST(Cutaway, L3SectionShowsTheRampAndTheShaft) {
   // wall behind it along a thin line; everything else of the robot shows.
   EXPECT_GT(cut.visible, 0.8);
   EXPECT_LT(closed.visible, 0.1);
+}
+
+TEST(Cutaway, BadCutawayInASceneIsAnErrorAtItsLine) {
+  const auto dir = std::filesystem::temp_directory_path() / ("vinesim_cutaway_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "s.yaml") << "kind: scene\nname: s\nduration_s: 1\nphysics_step_ms: 1\ncontrol_period_ms: 10\n"
+                                   "robot: {preset: competition}\n"
+                                   "cameras:\n"
+                                   "  - {name: a, position_m: [0, -2, 1], look_at_m: [0, 0, 0], cutaway: sideways}\n"
+                                   "  - {name: b, position_m: [0, -2, 1], look_at_m: [0, 0, 0], cutaway: {mode: translucent, opacity: 2}}\n";
+  const auto r = scenes::loadScene((dir / "s.yaml").string());
+  std::filesystem::remove_all(dir);
+  ASSERT_FALSE(r.ok());
+  std::string all;
+  for (const auto& d : r.diagnostics) all += scenes::formatDiagnostic(d) + "\n";
+  EXPECT_NE(all.find("s.yaml:8:"), std::string::npos) << all;
+  EXPECT_NE(all.find("none, section, roof, translucent"), std::string::npos) << all;
+  EXPECT_NE(all.find("s.yaml:9:"), std::string::npos) << all;
+  EXPECT_NE(all.find("opacity"), std::string::npos) << all;
 }
 
 TEST(Cutaway, SceneCamerasCarryTheirCutaway) {
