@@ -101,10 +101,10 @@ obstacles:
       max_knocked_over: 0              # pass "without knocking any of them over" [P]
 
 cameras:
-  - name: overview
-    position_m: [4.75, -5.5, 3.5]
-    look_at_m: [4.75, 0, 0]
-    fov_y_deg: 55
+  - name: overview                 # the whole course filling the width of a 16:9 frame
+    position_m: [4.6, -8.2, 3.4]
+    look_at_m: [4.6, 0.3, 0.1]
+    fov_y_deg: 36
   - name: aperture
     position_m: [2.4, -0.6, 0.35]
     look_at_m: [3.0, 0, 0.06]

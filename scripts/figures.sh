@@ -49,7 +49,6 @@ for scene in $scenes; do
     robosoft2018)
       # The overview across the top, each obstacle as the tip passes it.
       draw "$scene" --panel --size 640x360 --out "$fig/${scene}_panel.png"
-      draw "$scene" --camera overview --overlay --out "$fig/${scene}_overview.png"
       draw "$scene" --timelapse --camera overview --every 24 --out "$fig/${scene}_timelapse.png"
       took "$t0" "$scene: pictures"
       t0=$(clock)

@@ -1,6 +1,9 @@
 #include "sim/render/footprint.h"
 
 #include <algorithm>
+#include <map>
+#include <numeric>
+#include <stdexcept>
 
 #include <fmt/format.h>
 
@@ -58,10 +61,29 @@ std::vector<Outline> planOutlines(const RenderScene& scene) {
     appendPrimitive(p, m);
     keep(outlineOf(p.name, m));
   }
+  // A mesh of many separate pieces (a rubble field) is outlined piece by
+  // piece: one hull per connected set of triangles.
   for (const auto& mesh : scene.meshes) {
-    MeshBuffer m;
-    appendMesh(mesh, m);
-    keep(outlineOf(mesh.name, m));
+    std::vector<std::size_t> parent(mesh.vertices_m.size());
+    std::iota(parent.begin(), parent.end(), std::size_t{0});
+    const auto root = [&](std::size_t i) {
+      while (parent[i] != i) i = parent[i] = parent[parent[i]];
+      return i;
+    };
+    for (const auto& t : mesh.triangles) {
+      if (t[0] >= parent.size() || t[1] >= parent.size() || t[2] >= parent.size()) {
+        throw std::invalid_argument("mesh '" + mesh.name + "': triangle index out of range");
+      }
+      parent[root(t[1])] = root(t[0]);
+      parent[root(t[2])] = root(t[0]);
+    }
+    std::map<std::size_t, std::vector<Eigen::Vector2d>> pieces;
+    const Eigen::Matrix3d r = mesh.pose.orientation.normalized().toRotationMatrix();
+    for (const auto& t : mesh.triangles) {
+      auto& pts = pieces[root(t[0])];
+      for (const auto i : t) pts.push_back((mesh.pose.position_m + r * mesh.vertices_m[i]).head<2>());
+    }
+    for (auto& [id, pts] : pieces) keep({mesh.name, convexHull(std::move(pts))});
   }
   return out;
 }

@@ -1,6 +1,7 @@
 // Plan-view outlines of a scene's obstacles, for plots drawn over the scene's
-// footprint (scripts/plot_tip_plan.sh): each primitive's and each mesh's
-// tessellated vertices projected on the ground plane, and their convex hull.
+// footprint (scripts/plot_tip_plan.sh): each primitive's tessellated
+// vertices, and each connected piece of a mesh (one rock of a rubble
+// field), projected on the ground plane, and their convex hull.
 //
 // Units: m, world x and y. Ownership: value types. Invariant: an outline has
 // at least three points, counter-clockwise, not closed (the first point is
@@ -22,8 +23,8 @@ struct Outline {
   std::vector<Eigen::Vector2d> points_m;  // [m] world x, y, counter-clockwise
 };
 
-// One outline per primitive and mesh of the scene, in scene order
-// (primitives first); the robot and the ground are not outlined.
+// One outline per primitive and per mesh piece, in scene order (primitives
+// first); the robot and the ground are not outlined.
 std::vector<Outline> planOutlines(const RenderScene& scene);
 
 // The convex hull (Andrew's monotone chain) of points in the plane,
