@@ -47,3 +47,41 @@ add_test(NAME cli.render_video_without_ffmpeg
                  ${CMAKE_CURRENT_BINARY_DIR}/frames/frame_00001.png
                  /usr/bin/env PATH=/nonexistent ${VINESIM} render ${PROJECT_SOURCE_DIR}/scenes/robosoft2018.yaml --fps 5 --duration 0.2
                  --size 64x36 --quiet --video ${CMAKE_CURRENT_BINARY_DIR}/v.mp4 --out ${CMAKE_CURRENT_BINARY_DIR}/frames)
+# Figures from one run (vinesim run --render, then render --run): the run
+# keeps its states and draws its overview; panels, time-lapses and obstacle
+# times are drawn from those states without a replay; mismatches are bad input.
+set(RENDER_RUN ${CMAKE_CURRENT_BINARY_DIR}/render_run)
+add_test(NAME cli.run_render_keeps_states_and_draws_overview
+         COMMAND sh ${EXPECT} 0 "" ${RENDER_RUN}/overview.png
+                 ${VINESIM} run ${PROJECT_SOURCE_DIR}/scenes/robosoft2018.yaml --duration 1 --render --quiet --out ${RENDER_RUN})
+set_tests_properties(cli.run_render_keeps_states_and_draws_overview PROPERTIES FIXTURES_SETUP render_states)
+add_test(NAME cli.render_panel_from_run_states
+         COMMAND sh ${EXPECT} 0 "" ${RENDER_RUN}/panel.png
+                 ${VINESIM} render ${PROJECT_SOURCE_DIR}/scenes/robosoft2018.yaml --run ${RENDER_RUN} --panel --size 160x90
+                 --quiet --out ${RENDER_RUN}/panel.png)
+add_test(NAME cli.render_timelapse_from_run_states
+         COMMAND sh ${EXPECT} 0 "" ${RENDER_RUN}/timelapse.png
+                 ${VINESIM} render ${PROJECT_SOURCE_DIR}/scenes/robosoft2018.yaml --run ${RENDER_RUN} --timelapse --every 0.5
+                 --size 160x90 --quiet --out ${RENDER_RUN}/timelapse.png)
+add_test(NAME cli.render_unpassed_obstacle_is_bad_input
+         COMMAND sh ${EXPECT} 2 "obstacle 'stairs' was not passed" "" ${VINESIM} render
+                 ${PROJECT_SOURCE_DIR}/scenes/robosoft2018.yaml --run ${RENDER_RUN} --at obstacle:stairs --out ${RENDER_RUN}/x.png)
+add_test(NAME cli.render_states_of_another_scene_are_bad_input
+         COMMAND sh ${EXPECT} 2 "render states are of scene 'robosoft2018'" "" ${VINESIM} render
+                 ${PROJECT_SOURCE_DIR}/scenes/chavin_location2.yaml --run ${RENDER_RUN} --out ${RENDER_RUN}/x.png)
+set_tests_properties(cli.render_panel_from_run_states cli.render_timelapse_from_run_states
+                     cli.render_unpassed_obstacle_is_bad_input cli.render_states_of_another_scene_are_bad_input
+                     PROPERTIES FIXTURES_REQUIRED render_states)
+add_test(NAME cli.render_missing_states_are_bad_input
+         COMMAND sh ${EXPECT} 2 "no render states here" "" ${VINESIM} render
+                 ${PROJECT_SOURCE_DIR}/scenes/robosoft2018.yaml --run ${CMAKE_CURRENT_BINARY_DIR}/no_such_run --out x.png)
+add_test(NAME cli.render_unknown_obstacle_is_bad_input
+         COMMAND sh ${EXPECT} 2 "unknown obstacle 'nope'" "" ${VINESIM} render
+                 ${PROJECT_SOURCE_DIR}/scenes/robosoft2018.yaml --at obstacle:nope --out ${CMAKE_CURRENT_BINARY_DIR}/x.png)
+add_test(NAME cli.render_bad_cutaway_is_bad_input
+         COMMAND sh ${EXPECT} 2 "--cutaway:1:1: error" "" ${VINESIM} render
+                 ${PROJECT_SOURCE_DIR}/scenes/robosoft2018.yaml --cutaway sideways --out ${CMAKE_CURRENT_BINARY_DIR}/x.png)
+add_test(NAME cli.render_cutaway_frame
+         COMMAND sh ${EXPECT} 0 "" ${CMAKE_CURRENT_BINARY_DIR}/cutaway.png ${VINESIM} render
+                 ${PROJECT_SOURCE_DIR}/scenes/chavin_location2.yaml --camera plan --cutaway translucent:0.3 --at 0.1
+                 --size 160x90 --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/cutaway.png)
