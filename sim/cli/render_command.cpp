@@ -298,11 +298,32 @@ render::Image drawView(const Drawing& d, RendererPool& pool, const std::string& 
   return pool.get(w, h).render(frame, cam);
 }
 
-// Replays the scene once, keeping the snapshots the views need.
-std::optional<sim::RenderRecord> replay(const scenes::Scene& scene, sim::Scenario& scenario,
-                                        std::vector<std::int64_t> steps,
-                                        std::map<std::string, std::vector<std::int64_t>> after_pass, bool quiet) {
-  sim::RenderRecorder recorder(scene, 0.0, std::move(steps), std::move(after_pass));
+// What a replay must reach: the last fixed step, the passes of these
+// obstacles plus their offsets, or the end of the run.
+struct ReplayNeeds {
+  std::vector<std::int64_t> steps;
+  std::map<std::string, std::vector<std::int64_t>> after_pass;  // obstacle -> steps after its pass
+  bool end = false;
+};
+
+// Replays the scene once, keeping the snapshots the views need, and stops
+// as soon as it has them all.
+std::optional<sim::RenderRecord> replay(const scenes::Scene& scene, sim::Scenario& scenario, ReplayNeeds needs,
+                                        bool quiet) {
+  const std::int64_t last_step = needs.steps.empty() ? 0 : *std::max_element(needs.steps.begin(), needs.steps.end());
+  std::map<std::string, std::int64_t> longest_after;
+  for (const auto& [name, offsets] : needs.after_pass) {
+    longest_after[name] = offsets.empty() ? 0 : *std::max_element(offsets.begin(), offsets.end());
+  }
+  const auto haveAll = [&](const sim::RenderRecord& r) {
+    if (needs.end || scenario.twin().steps() < last_step) return false;
+    for (const auto& [name, after] : longest_after) {
+      const auto* pass = r.passed(name);
+      if (pass == nullptr || scenario.twin().steps() < pass->step + after) return false;
+    }
+    return true;
+  };
+  sim::RenderRecorder recorder(scene, 0.0, std::move(needs.steps), std::move(needs.after_pass));
   const bool progress = !quiet && isatty(STDERR_FILENO) != 0;
   auto last = std::chrono::steady_clock::now();
   recorder.observe(scenario);
@@ -313,6 +334,7 @@ std::optional<sim::RenderRecord> replay(const scenes::Scene& scene, sim::Scenari
       return std::nullopt;
     }
     recorder.observe(scenario);
+    if (haveAll(recorder.record())) break;
     if (progress && std::chrono::steady_clock::now() - last > std::chrono::milliseconds(250)) {
       last = std::chrono::steady_clock::now();
       fmt::print(stderr, "\rreplaying {}: {:6.1f} / {:.0f} s", scene.name, scenario.twin().time(), scenario.duration());
@@ -482,13 +504,12 @@ int renderScene(const RenderCommandOptions& o) {
       duration = 0.0;
       for (const auto& v : views) duration = std::max(duration, v.when.t_s);
     }
-    std::vector<std::int64_t> steps;
-    std::map<std::string, std::vector<std::int64_t>> after_pass;
+    ReplayNeeds needs;
+    needs.end = automatic;
     for (const auto& v : views) {
-      if (v.when.kind == When::Kind::Time) steps.push_back(std::llround(std::min(v.when.t_s, duration) / h));
-      if (v.when.kind == When::Kind::Obstacle && v.when.offset_s != 0.0) {
-        after_pass[v.when.obstacle].push_back(std::llround(v.when.offset_s / h));
-      }
+      if (v.when.kind == When::Kind::Time) needs.steps.push_back(std::llround(std::min(v.when.t_s, duration) / h));
+      if (v.when.kind == When::Kind::End) needs.end = true;
+      if (v.when.kind == When::Kind::Obstacle) needs.after_pass[v.when.obstacle].push_back(std::llround(v.when.offset_s / h));
     }
     sim::ScenarioSettings settings;
     settings.duration_s = duration + h;  // the last frame's step is inside the run
@@ -501,7 +522,7 @@ int renderScene(const RenderCommandOptions& o) {
     } catch (const std::invalid_argument& e) {
       return failUsage({"--camera", e.what()});
     }
-    record = replay(scene, *scenario, std::move(steps), std::move(after_pass), o.quiet);
+    record = replay(scene, *scenario, std::move(needs), o.quiet);
     if (!record) return kExitFailed;
   }
 
