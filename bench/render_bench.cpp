@@ -130,7 +130,9 @@ void BM_TipCameraCourse(benchmark::State& state) {
   auto renderer = makeRenderer(Backend::OSMesa, 1280, 720);
   const Camera cam = tipCamera(scene, 1280.0 / 720.0, state.range(0) != 0 ? Lens::Fisheye : Lens::Rectilinear);
   benchmark::DoNotOptimize(renderer->render(scene, cam));
+  const double cpu0 = processCpuMs();
   for (auto _ : state) benchmark::DoNotOptimize(renderer->render(scene, cam));
+  state.counters["cpu_ms_all_threads"] = (processCpuMs() - cpu0) / static_cast<double>(state.iterations());
 }
 BENCHMARK(BM_TipCameraCourse)->ArgName("fisheye")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
@@ -162,6 +164,7 @@ void BM_PanelFigure(benchmark::State& state) {
   const RenderScene scene = courseScene();
   const auto file = std::filesystem::temp_directory_path() / "vinesim_bench_panel.png";
   const PanelLayout layout = panelLayout(6, 640, 360, 3, true);
+  const double cpu0 = processCpuMs();
   for (auto _ : state) {
     auto wide = makeRenderer(Backend::OSMesa, layout.cells[0].w, layout.cells[0].h);
     auto cell = makeRenderer(Backend::OSMesa, 640, 360);
@@ -178,6 +181,7 @@ void BM_PanelFigure(benchmark::State& state) {
     labels.emplace_back("(f) tip, end");
     writePng(file, composePanels(layout, images, labels), kPngLevelFigure);
   }
+  state.counters["cpu_ms_all_threads"] = (processCpuMs() - cpu0) / static_cast<double>(state.iterations());
   state.counters["figure_px"] = static_cast<double>(layout.width_px) * layout.height_px;
   std::filesystem::remove(file);
 }

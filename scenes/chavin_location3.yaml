@@ -62,11 +62,11 @@ obstacles:
       - {name: shaft, length_m: 1.5, pitch_deg: 60, width_cm: 30, height_cm: 30}   # now vertical
 
 cameras:
-  - name: overview               # oblique, the duct cut along its centre plane
+  - name: overview               # oblique, the duct cut along its centre plane (its near half removed)
     position_m: [-0.6, -3.6, 2.6]
     look_at_m: [0.9, 0, 0.8]
     fov_y_deg: 55
-    cutaway: section
+    cutaway: {mode: section, point_m: [0, 0, 0], normal: [0, -1, 0]}
   - name: tip
     attach: tip
     fov_y_deg: 100

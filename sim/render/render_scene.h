@@ -152,6 +152,7 @@ struct GhostRobot {
   RenderRobot robot;
   double opacity = 0.5;          // [-]
   std::optional<Rgb> tip_mark;   // colour of the band; none: no band
+  double tip_mark_m = 0.02;      // [m] band length, > 0; it stands 0.3 of that off the tubes
 };
 
 struct RenderScene {

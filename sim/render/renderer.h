@@ -4,8 +4,12 @@
 //
 // What it draws: lit, shaded geometry (sun + sky fill, up to 8 lights, the
 // camera's headlight), shadows from the first directional light (a shadow
-// map fitted to the objects, 2x2 bilinear PCF), FXAA or 4x MSAA, the ground with a grid for
-// scale, the robot as a swept tube (scene_mesh.h) and the overlay text.
+// map fitted to the objects, 2x2 bilinear PCF), the sky fill shaded under
+// roofs (a depth map from straight above), FXAA or 4x MSAA, the ground with
+// a grid for scale, the robot as a swept tube (scene_mesh.h) with its clear
+// cap, time-lapse ghosts, and the overlay text. Through the camera's lens
+// (rectilinear, or equidistant fisheye through a cube map) and cut-away
+// (camera.h), which removes or fades obstacles, never the robot.
 //
 // Units: pixels for sizes. Ownership: a Renderer owns its GL context and GL
 // objects; one thread uses it at a time. Invariant: width and height are in

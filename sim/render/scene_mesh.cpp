@@ -399,11 +399,13 @@ SceneGeometry buildGeometry(const RenderScene& scene, bool inside_tip_cap) {
     body.tip_cap.reset();
     appendRobot(body, g.ghosts.emplace_back(), nullptr);
     if (ghost.tip_mark && body.frames.size() >= 2) {
-      // 2 cm long, just outside the actuator tubes, ending at the tip.
+      // Around the tubes, ending at the tip.
+      requirePositive(ghost.tip_mark_m, "ghost robot tip mark length");
       const RenderPose& tip = body.frames.back();
       const Eigen::Matrix3d r = tip.orientation.normalized().toRotationMatrix();
-      const double rad = body.body_radius_m + 2.0 * body.actuator_radius_m + 0.003;
-      addRevolution(g.robot, tip.position_m, r.col(0), r.col(1), r.col(2), {{-0.02, rad, 0.0, 1.0}, {0.0, rad, 0.0, 1.0}},
+      const double len = ghost.tip_mark_m;
+      const double rad = body.body_radius_m + 2.0 * body.actuator_radius_m + 0.3 * len;
+      addRevolution(g.robot, tip.position_m, r.col(0), r.col(1), r.col(2), {{-len, rad, 0.0, 1.0}, {0.0, rad, 0.0, 1.0}},
                     24, *ghost.tip_mark);
     }
   }

@@ -190,6 +190,8 @@ render::RenderScene timeLapseFrame(const RenderSceneBase& base, const scenes::Sc
   if (snaps.empty()) throw std::invalid_argument("time-lapse: no times");
   render::RenderScene rs = renderFrame(base, scene, *snaps.back(), overlay);
   const std::size_t ghosts = snaps.size() - 1;
+  // Tip marks that read at the scene's scale: 1.2 % of its bounding radius, 2-12 cm.
+  const double mark_m = std::clamp(0.012 * render::sceneBounds(rs).radius(), 0.02, 0.12);
   for (std::size_t i = 0; i < ghosts; ++i) {
     render::GhostRobot g;
     g.robot = robotOf(scene, *snaps[i]);
@@ -197,6 +199,7 @@ render::RenderScene timeLapseFrame(const RenderSceneBase& base, const scenes::Sc
     g.opacity = 0.25 + 0.5 * age;
     // Tip marks from deep blue (oldest) to amber (the last ghost).
     g.tip_mark = render::Rgb{0.10 + 0.85 * age, 0.25 + 0.45 * age, 0.70 - 0.60 * age};
+    g.tip_mark_m = mark_m;
     rs.ghosts.push_back(std::move(g));
   }
   if (overlay && rs.overlay) {
