@@ -67,7 +67,11 @@ void main() {
 }
 )";
 
-constexpr const char* kLitFragment = R"(#version 330 core
+// The lit fragment shader's body; compiled twice, with CUT defined for the
+// draws that discard fragments (clip plane, one side of a shell), without
+// for the plain opaque draws: a shader that can discard loses llvmpipe's
+// early depth test, so the plain draws keep it.
+constexpr const char* kLitFragmentBody = R"(
 in vec3 v_world;
 in vec3 v_normal;
 in vec3 v_colour;
@@ -82,7 +86,6 @@ uniform int u_shell;
 uniform int u_face;
 uniform int u_sky_on;
 uniform sampler2DShadow u_sky_map;
-uniform float u_sky_texel;
 uniform int u_has_sun;
 uniform int u_shadows;
 uniform vec3 u_sun_dir;
@@ -120,7 +123,13 @@ float sunVisibility() { return u_shadows == 0 ? 1.0 : depthTest4(u_shadow_map, v
 
 // Share of the sky fill that reaches this point: 1 in the open, low under a
 // roof, from the depth of the topmost surfaces seen from straight above.
-float skyVisibility() { return u_sky_on == 0 ? 1.0 : depthTest4(u_sky_map, v_sky, u_sky_texel); }
+// One bilinear comparison tap: the fill light varies slowly, a 2x2-texel edge is enough.
+float skyVisibility() {
+  if (u_sky_on == 0) return 1.0;
+  vec3 p = v_sky.xyz / v_sky.w * 0.5 + 0.5;
+  if (p.x <= 0.0 || p.x >= 1.0 || p.y <= 0.0 || p.y >= 1.0 || p.z >= 1.0) return 1.0;
+  return texture(u_sky_map, p);
+}
 
 vec3 shade(vec3 base, vec3 n, vec3 v, vec3 l, vec3 colour) {
   float ndl = max(dot(n, l), 0.0);
@@ -130,12 +139,16 @@ vec3 shade(vec3 base, vec3 n, vec3 v, vec3 l, vec3 colour) {
 }
 
 void main() {
+#ifdef CUT
   if (u_clip_on != 0 && dot(u_clip.xyz, v_world) > u_clip.w) discard;
+#endif
   vec3 n = normalize(v_normal);
   vec3 v = normalize(u_eye - v_world);
   float facing = dot(n, v);
+#ifdef CUT
   // Translucent shells are drawn far side first, then near side.
   if (u_face != 0 && facing * float(u_face) < 0.0) discard;
+#endif
   if (facing < 0.0) n = -n;
   vec3 base = toLinear(v_colour);
   if (u_grid_spacing > 0.0) {
@@ -224,15 +237,21 @@ void main() {
 }
 )";
 
-// What a cut-away removes casts no shadow and does not roof the sky.
-constexpr const char* kDepthFragment = R"(#version 330 core
+// What a cut-away removes casts no shadow and does not roof the sky (CUT,
+// as for the lit shader).
+constexpr const char* kDepthFragmentBody = R"(
 in vec3 v_world;
 uniform int u_clip_on;
 uniform vec4 u_clip;
 void main() {
+#ifdef CUT
   if (u_clip_on != 0 && dot(u_clip.xyz, v_world) > u_clip.w) discard;
+#endif
 }
 )";
+
+constexpr const char* kVersion = "#version 330 core\n";
+constexpr const char* kVersionCut = "#version 330 core\n#define CUT 1\n";
 
 // Equidistant fisheye: the output pixel at distance r from the centre looks
 // along the direction at theta = r / f from the axis (eye space: x right,
@@ -447,8 +466,10 @@ class GlRenderer final : public Renderer {
       : context_(std::move(context)), gl_(*context_), width_(width), height_(height), options_(options) {
     context_->makeCurrent();
     description_ = glString(GL_RENDERER) + " / " + glString(GL_VERSION);
-    lit_ = link(kLitVertex, kLitFragment);
-    depth_ = link(kDepthVertex, kDepthFragment);
+    lit_ = link(kLitVertex, std::string(kVersion) + kLitFragmentBody);
+    lit_cut_ = link(kLitVertex, std::string(kVersionCut) + kLitFragmentBody);
+    depth_ = link(kDepthVertex, std::string(kVersion) + kDepthFragmentBody);
+    depth_cut_ = link(kDepthVertex, std::string(kVersionCut) + kDepthFragmentBody);
     fxaa_ = link(kScreenVertex, kFxaaFragment);
     fisheye_ = link(kScreenVertex, kFisheyeFragment);
     createBuffers();
@@ -458,7 +479,7 @@ class GlRenderer final : public Renderer {
   ~GlRenderer() override {
     // Tear down with the context current; the context itself goes last.
     context_->makeCurrent();
-    for (const GLuint p : {lit_, depth_, fxaa_, fisheye_}) gl_.DeleteProgram(p);
+    for (const GLuint p : {lit_, lit_cut_, depth_, depth_cut_, fxaa_, fisheye_}) gl_.DeleteProgram(p);
     gl_.DeleteVertexArrays(1, &screen_vao_);
     gl_.DeleteVertexArrays(1, &vao_);
     const GLuint buffers[] = {vbo_, ebo_};
@@ -557,30 +578,36 @@ class GlRenderer final : public Renderer {
     }
     far = std::max(far, 2.0 * near);
 
-    gl_.UseProgram(lit_);
-    setMatrix(lit_, "u_light_view_proj", light_view_proj);
-    setMatrix(lit_, "u_sky_view_proj", sky_view_proj);
-    gl_.Uniform1f(loc(lit_, "u_normal_offset"),
-                  static_cast<float>(shadows ? 2.0 * std::max(casters.radius(), 0.05) * 2.0 * shadow_texel : 0.0));
-    gl_.Uniform1f(loc(lit_, "u_sky_offset"), f(sky_offset));
-    gl_.Uniform3f(loc(lit_, "u_eye"), f(camera.eye_m.x()), f(camera.eye_m.y()), f(camera.eye_m.z()));
-    gl_.Uniform1i(loc(lit_, "u_has_sun"), draw_sun ? 1 : 0);
-    gl_.Uniform1i(loc(lit_, "u_shadows"), shadows ? 1 : 0);
-    gl_.Uniform1i(loc(lit_, "u_sky_on"), sky ? 1 : 0);
-    gl_.Uniform3f(loc(lit_, "u_sun_dir"), f(sun_dir.x()), f(sun_dir.y()), f(sun_dir.z()));
-    gl_.Uniform3f(loc(lit_, "u_sun_colour"), f(sun.colour.r * sun.intensity), f(sun.colour.g * sun.intensity),
-                  f(sun.colour.b * sun.intensity));
-    gl_.Uniform1f(loc(lit_, "u_shadow_texel"), f(shadow_texel));
-    gl_.Uniform1f(loc(lit_, "u_sky_texel"), f(sky_texel));
-    gl_.Uniform1f(loc(lit_, "u_ambient"), f(scene.ambient));
-    gl_.Uniform3f(loc(lit_, "u_sky"), f(scene.background.r), f(scene.background.g), f(scene.background.b));
-    setLights(others);
+    for (const GLuint lit : {lit_, lit_cut_}) {
+      gl_.UseProgram(lit);
+      setMatrix(lit, "u_light_view_proj", light_view_proj);
+      setMatrix(lit, "u_sky_view_proj", sky_view_proj);
+      gl_.Uniform1f(loc(lit, "u_normal_offset"),
+                    static_cast<float>(shadows ? 2.0 * std::max(casters.radius(), 0.05) * 2.0 * shadow_texel : 0.0));
+      gl_.Uniform1f(loc(lit, "u_sky_offset"), f(sky_offset));
+      gl_.Uniform3f(loc(lit, "u_eye"), f(camera.eye_m.x()), f(camera.eye_m.y()), f(camera.eye_m.z()));
+      gl_.Uniform1i(loc(lit, "u_has_sun"), draw_sun ? 1 : 0);
+      gl_.Uniform1i(loc(lit, "u_shadows"), shadows ? 1 : 0);
+      gl_.Uniform1i(loc(lit, "u_sky_on"), sky ? 1 : 0);
+      gl_.Uniform3f(loc(lit, "u_sun_dir"), f(sun_dir.x()), f(sun_dir.y()), f(sun_dir.z()));
+      gl_.Uniform3f(loc(lit, "u_sun_colour"), f(sun.colour.r * sun.intensity), f(sun.colour.g * sun.intensity),
+                    f(sun.colour.b * sun.intensity));
+      gl_.Uniform1f(loc(lit, "u_shadow_texel"), f(shadow_texel));
+      gl_.Uniform1f(loc(lit, "u_ambient"), f(scene.ambient));
+      gl_.Uniform3f(loc(lit, "u_sky"), f(scene.background.r), f(scene.background.g), f(scene.background.b));
+      setLights(lit, others);
+      gl_.Uniform1i(loc(lit, "u_shadow_map"), 0);
+      gl_.Uniform1i(loc(lit, "u_sky_map"), 1);
+      gl_.Uniform1f(loc(lit, "u_alpha"), 1.0f);
+      gl_.Uniform1i(loc(lit, "u_shell"), 0);
+      gl_.Uniform1i(loc(lit, "u_face"), 0);
+      gl_.Uniform1f(loc(lit, "u_grid_spacing"), 0.0f);
+      gl_.Uniform3f(loc(lit, "u_grid_colour"), f(fs.grid_colour.r), f(fs.grid_colour.g), f(fs.grid_colour.b));
+    }
     gl_.ActiveTexture(GL_TEXTURE0);
     gl_.BindTexture(GL_TEXTURE_2D, shadow_tex_);
-    gl_.Uniform1i(loc(lit_, "u_shadow_map"), 0);
     gl_.ActiveTexture(GL_TEXTURE1);
     gl_.BindTexture(GL_TEXTURE_2D, sky_tex_);
-    gl_.Uniform1i(loc(lit_, "u_sky_map"), 1);
     gl_.ActiveTexture(GL_TEXTURE0);
     const Rgb& bg = scene.background;
     const Eigen::Matrix4d view = lookAt(camera.eye_m, camera.target_m, camera.up);
@@ -601,7 +628,7 @@ class GlRenderer final : public Renderer {
   }
 
  private:
-  static constexpr int kSkyMapPx = 1024;
+  static constexpr int kSkyMapPx = 512;
   static constexpr int kMaxCubeFacePx = 2048;
 
   static float f(double v) { return static_cast<float>(v); }
@@ -631,7 +658,7 @@ class GlRenderer final : public Renderer {
     gl_.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   }
 
-  void setLights(const std::vector<const Light*>& lights) {
+  void setLights(GLuint lit, const std::vector<const Light*>& lights) {
     const int n = std::min(static_cast<int>(lights.size()), kMaxLights);
     std::array<GLint, kMaxLights> type{};
     std::array<float, 3 * kMaxLights> pos{}, dir{}, col{};
@@ -660,18 +687,19 @@ class GlRenderer final : public Renderer {
       cosine[k] = f(std::cos(l.cone_half_angle_rad));
       cosine_inner[k] = f(std::cos(0.5 * l.cone_half_angle_rad));
     }
-    gl_.Uniform1i(loc(lit_, "u_light_count"), n);
-    gl_.Uniform1iv(loc(lit_, "u_light_type"), kMaxLights, type.data());
-    gl_.Uniform3fv(loc(lit_, "u_light_pos"), kMaxLights, pos.data());
-    gl_.Uniform3fv(loc(lit_, "u_light_dir"), kMaxLights, dir.data());
-    gl_.Uniform3fv(loc(lit_, "u_light_colour"), kMaxLights, col.data());
-    gl_.Uniform1fv(loc(lit_, "u_light_range"), kMaxLights, range.data());
-    gl_.Uniform1fv(loc(lit_, "u_light_cos"), kMaxLights, cosine.data());
-    gl_.Uniform1fv(loc(lit_, "u_light_cos_inner"), kMaxLights, cosine_inner.data());
+    gl_.Uniform1i(loc(lit, "u_light_count"), n);
+    gl_.Uniform1iv(loc(lit, "u_light_type"), kMaxLights, type.data());
+    gl_.Uniform3fv(loc(lit, "u_light_pos"), kMaxLights, pos.data());
+    gl_.Uniform3fv(loc(lit, "u_light_dir"), kMaxLights, dir.data());
+    gl_.Uniform3fv(loc(lit, "u_light_colour"), kMaxLights, col.data());
+    gl_.Uniform1fv(loc(lit, "u_light_range"), kMaxLights, range.data());
+    gl_.Uniform1fv(loc(lit, "u_light_cos"), kMaxLights, cosine.data());
+    gl_.Uniform1fv(loc(lit, "u_light_cos_inner"), kMaxLights, cosine_inner.data());
   }
 
-  GLuint compile(GLenum type, const char* source) {
+  GLuint compile(GLenum type, const std::string& text) {
     const GLuint s = gl_.CreateShader(type);
+    const char* source = text.c_str();
     gl_.ShaderSource(s, 1, &source, nullptr);
     gl_.CompileShader(s);
     GLint ok = 0;
@@ -685,7 +713,7 @@ class GlRenderer final : public Renderer {
     return s;
   }
 
-  GLuint link(const char* vs, const char* fs) {
+  GLuint link(const std::string& vs, const std::string& fs) {
     const GLuint v = compile(GL_VERTEX_SHADER, vs);
     const GLuint fr = compile(GL_FRAGMENT_SHADER, fs);
     const GLuint p = gl_.CreateProgram();
@@ -877,15 +905,17 @@ class GlRenderer final : public Renderer {
     gl_.Disable(GL_CULL_FACE);
     gl_.Enable(GL_POLYGON_OFFSET_FILL);
     gl_.PolygonOffset(1.5f, 2.0f);
+    gl_.BindVertexArray(vao_);
     gl_.UseProgram(depth_);
     setMatrix(depth_, "u_light_view_proj", view_proj);
-    gl_.BindVertexArray(vao_);
+    draw(fs.ranges.robot);
     if (!fs.translucent_obstacles) {
-      setClip(depth_, fs.clip);
+      const GLuint program = fs.clip ? depth_cut_ : depth_;
+      gl_.UseProgram(program);
+      setMatrix(program, "u_light_view_proj", view_proj);
+      if (fs.clip) setClip(program, fs.clip);
       draw(fs.ranges.obstacles);
     }
-    setClip(depth_, std::nullopt);
-    draw(fs.ranges.robot);
     gl_.Disable(GL_POLYGON_OFFSET_FILL);
   }
 
@@ -897,31 +927,31 @@ class GlRenderer final : public Renderer {
     gl_.Disable(GL_CULL_FACE);
     gl_.DepthMask(GL_TRUE);
     gl_.Disable(GL_BLEND);
-    gl_.UseProgram(lit_);
     gl_.BindVertexArray(vao_);
-    setMatrix(lit_, "u_view_proj", view_proj);
-    const GLint alpha = loc(lit_, "u_alpha"), shell = loc(lit_, "u_shell"), face = loc(lit_, "u_face");
-    gl_.Uniform1f(alpha, 1.0f);
-    gl_.Uniform1i(shell, 0);
-    gl_.Uniform1i(face, 0);
-    setClip(lit_, std::nullopt);
+    for (const GLuint lit : {lit_, lit_cut_}) {
+      gl_.UseProgram(lit);
+      setMatrix(lit, "u_view_proj", view_proj);
+    }
+    gl_.UseProgram(lit_);
     if (fs.ranges.ground.count > 0) {
       gl_.Uniform1f(loc(lit_, "u_grid_spacing"), f(fs.grid_spacing_m));
-      gl_.Uniform3f(loc(lit_, "u_grid_colour"), f(fs.grid_colour.r), f(fs.grid_colour.g), f(fs.grid_colour.b));
       // Slightly behind: a floor laid on the ground (a duct's) hides the grid.
       gl_.Enable(GL_POLYGON_OFFSET_FILL);
       gl_.PolygonOffset(1.0f, 2.0f);
       draw(fs.ranges.ground);
       gl_.Disable(GL_POLYGON_OFFSET_FILL);
+      gl_.Uniform1f(loc(lit_, "u_grid_spacing"), 0.0f);
     }
-    gl_.Uniform1f(loc(lit_, "u_grid_spacing"), 0.0f);
     draw(fs.ranges.robot);
-    if (!fs.translucent_obstacles) {
-      setClip(lit_, fs.clip);
-      draw(fs.ranges.obstacles);
-      setClip(lit_, std::nullopt);
-    }
+    if (!fs.translucent_obstacles && !fs.clip) draw(fs.ranges.obstacles);
 
+    gl_.UseProgram(lit_cut_);
+    if (!fs.translucent_obstacles && fs.clip) {
+      setClip(lit_cut_, fs.clip);
+      draw(fs.ranges.obstacles);
+    }
+    setClip(lit_cut_, std::nullopt);
+    const GLint alpha = loc(lit_cut_, "u_alpha"), shell = loc(lit_cut_, "u_shell"), face = loc(lit_cut_, "u_face");
     gl_.Enable(GL_BLEND);
     gl_.BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
     gl_.DepthMask(GL_FALSE);
@@ -945,6 +975,7 @@ class GlRenderer final : public Renderer {
     };
     shellPass(fs.ranges.cap_shell, fs.cap_opacity, true);
     if (fs.translucent_obstacles) shellPass(fs.ranges.obstacles, fs.obstacle_opacity, false);
+    gl_.Uniform1f(alpha, 1.0f);
     gl_.Uniform1i(shell, 0);
     gl_.Uniform1i(face, 0);
     gl_.DepthMask(GL_TRUE);
@@ -1036,7 +1067,7 @@ class GlRenderer final : public Renderer {
   RenderOptions options_;
   Antialiasing aa_ = Antialiasing::Fxaa;  // as built (Msaa4 may fall back to Fxaa)
   std::string description_;
-  GLuint lit_ = 0, depth_ = 0, fxaa_ = 0, fisheye_ = 0;
+  GLuint lit_ = 0, lit_cut_ = 0, depth_ = 0, depth_cut_ = 0, fxaa_ = 0, fisheye_ = 0;
   GLuint vao_ = 0, vbo_ = 0, ebo_ = 0, screen_vao_ = 0;
   GLuint scene_fbo_ = 0, scene_colour_rb_ = 0, scene_colour_tex_ = 0, scene_depth_ = 0;
   GLuint resolve_fbo_ = 0, resolve_colour_ = 0;
