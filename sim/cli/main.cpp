@@ -54,7 +54,8 @@ int main(int argc, char** argv) {
   run_cmd->add_flag("--quiet", run.quiet, "No progress bar and no table");
   run_cmd->add_flag("--render", run.render,
                     "Keep states for figures (DIR/render_states.bin, for `render --run DIR`), draw DIR/overview.png");
-  run_cmd->add_option("--render-rate", run.render_rate_hz, "States kept per simulated second with --render (default 10)");
+  run_cmd->add_option("--render-rate", run.render_rate_hz, "States kept per simulated second with --render (default 10)")
+      ->check(CLI::Range(0.01, 1000.0));
 
   std::vector<std::string> validate_files;
   CLI::App* validate_cmd =

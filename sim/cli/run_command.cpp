@@ -103,10 +103,6 @@ int runScene(const RunOptions& options, const std::string& vinesim_version) {
     fmt::print(stderr, "--duration:1:1: error: duration must be positive\n");
     return kExitBadInput;
   }
-  if (options.render && !(options.render_rate_hz > 0.0 && options.render_rate_hz <= 1000.0)) {
-    fmt::print(stderr, "--render-rate:1:1: error: the rate must be in (0, 1000] states per second\n");
-    return kExitBadInput;
-  }
 
   sim::ScenarioSettings settings;
   settings.duration_s = options.duration_s;
