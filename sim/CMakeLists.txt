@@ -1,7 +1,7 @@
 # vine_sim: the only target that sees Bullet (and SUNDIALS, for the base
 # station). The render library and the CLI live below it. Each concept group
 # lists its sources in its own fragment.
-set(VINE_SIM_SOURCES build_info.cpp twin/twin.cpp twin/trajectory_csv.cpp run/scenario.cpp run/summary.cpp run/render_adapter.cpp run/render_record.cpp)
+set(VINE_SIM_SOURCES build_info.cpp twin/twin.cpp twin/twin_state.cpp twin/command_override.cpp twin/body_contacts.cpp twin/trajectory_csv.cpp run/scenario.cpp run/summary.cpp run/render_adapter.cpp run/render_record.cpp)
 include(${CMAKE_CURRENT_SOURCE_DIR}/body.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/base_station.cmake OPTIONAL)
 add_library(vine_sim STATIC ${VINE_SIM_SOURCES})
@@ -10,9 +10,10 @@ target_link_libraries(vine_sim
   PUBLIC vine_model vine_controller vine_scenes vine_render
   PRIVATE vinesim::options vinesim::dep_bullet vinesim::dep_sundials fmt::fmt nlohmann_json::nlohmann_json)
 
-# vine_batch: what `regress` and `sweep` share (run/metrics, run/batch_run):
-# a run to the end with its metrics, and the thread pool.
-add_library(vine_batch STATIC run/metrics.cpp run/batch_run.cpp)
+# vine_batch: what `regress` and `sweep` share (run/metrics, run/batch_run,
+# run/sweep_table, run/regress_check), for the CLI and the Python module: a
+# run to the end with its metrics, the thread pool, results rows, verdicts.
+add_library(vine_batch STATIC run/metrics.cpp run/batch_run.cpp run/sweep_table.cpp run/regress_check.cpp)
 target_include_directories(vine_batch PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(vine_batch
   PUBLIC vine_sim vine_scenes nlohmann_json::nlohmann_json
