@@ -2,7 +2,7 @@
 # station). The render library and the CLI live below it. Each concept group
 # lists its sources in its own fragment.
 set(VINE_SIM_SOURCES build_info.cpp twin/twin.cpp twin/twin_state.cpp twin/command_override.cpp twin/body_contacts.cpp twin/trajectory_csv.cpp run/scenario.cpp run/summary.cpp run/render_adapter.cpp
-  run/bench_run.cpp run/bench_report.cpp)
+  run/render_record.cpp run/bench_run.cpp run/bench_report.cpp)
 include(${CMAKE_CURRENT_SOURCE_DIR}/body.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/base_station.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/profile.cmake OPTIONAL)
