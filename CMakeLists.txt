@@ -7,6 +7,8 @@ project(vinesim VERSION 0.1.0 LANGUAGES CXX)
 # included by one file in scenes/.
 
 option(VINESIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(VINESIM_TSAN "Build with ThreadSanitizer (not together with VINESIM_SANITIZE)" OFF)
+option(VINESIM_FUZZ "Also build the libFuzzer harnesses of tests/fuzz (clang only; scripts/fuzz.sh)" OFF)
 option(VINESIM_BUILD_TESTS "Build the test suite" ON)
 option(VINESIM_BUILD_BENCH "Build the benchmarks in bench/" ON)
 

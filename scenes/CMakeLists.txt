@@ -11,8 +11,10 @@ add_library(vine_scenes STATIC
   robot_loader.cpp
   teleop.cpp
   teleop_loader.cpp
+  isolated_call.cpp
   mesh.cpp
   scene_loader.cpp
+  start_clearance.cpp
   batch.cpp
   validate.cpp
   scoring.cpp

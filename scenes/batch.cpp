@@ -9,6 +9,7 @@
 
 #include "scenes/scene_loader.h"
 #include "scenes/schema.h"
+#include "scenes/text_file.h"
 #include "scenes/yaml_document.h"
 
 namespace vine::scenes {
@@ -16,6 +17,14 @@ namespace vine::scenes {
 namespace fs = std::filesystem;
 
 namespace {
+
+// The most runs one sweep file may expand to (grid product or random
+// count): a typo in a grid must not allocate billions of runs before the
+// first one starts.
+constexpr double kMaxSweepRuns = 1e6;
+// Integer-valued random axes are drawn in double; beyond 2^53 the integers
+// are no longer all representable.
+constexpr double kMaxExactInteger = 9007199254740992.0;
 
 const std::vector<std::string>& topLevelMetrics() {
   static const std::vector<std::string> keys{
@@ -116,10 +125,10 @@ void expandRandom(const Node& n, const RunSpec& base, SweepFile& out, Diagnostic
   const std::optional<double> seed = rr.number("seed", Need::Required, Range::nonNegative());
   const Node* ranges = rr.node("ranges", Need::Required);
   rr.finish();
-  if (count && (*count != std::floor(*count) || *count > 1e6)) {
-    diags.error(n.mark, "sweep random: 'count' must be a whole number of runs (1 to 1000000)");
+  if (count && (*count != std::floor(*count) || *count > kMaxSweepRuns)) {
+    diags.error(n.mark, "sweep random: 'count' must be a whole number of runs (1 to " + num(kMaxSweepRuns) + ")");
   }
-  if (seed && (*seed != std::floor(*seed) || *seed > 9007199254740992.0)) {
+  if (seed && (*seed != std::floor(*seed) || *seed > kMaxExactInteger)) {
     diags.error(n.mark, "sweep random: 'seed' must be a whole number (0 to 2^53)");
   }
   struct Axis {
@@ -144,8 +153,12 @@ void expandRandom(const Node& n, const RunSpec& base, SweepFile& out, Diagnostic
         diags.error(e.value.mark, "sweep random: '" + e.key + "' needs lo < hi");
         continue;
       }
-      axes.push_back(Axis{e.key, *lo, *hi,
-                          looksInteger(e.value.items[0].text) && looksInteger(e.value.items[1].text), e.value.mark});
+      const bool integer = looksInteger(e.value.items[0].text) && looksInteger(e.value.items[1].text);
+      if (integer && std::max(std::abs(*lo), std::abs(*hi)) > kMaxExactInteger) {
+        diags.error(e.value.mark, "sweep random: '" + e.key + "' is an integer range; its ends must be within +-2^53");
+        continue;
+      }
+      axes.push_back(Axis{e.key, *lo, *hi, integer, e.value.mark});
     }
   }
   if (!diags.empty() || !count || !seed) return;
@@ -173,8 +186,8 @@ void expandRandom(const Node& n, const RunSpec& base, SweepFile& out, Diagnostic
   }
 }
 
-LoadResult<Node> loadKind(const std::string& path, const char* kind) {
-  LoadResult<Node> doc = parseYamlFile(path);
+LoadResult<Node> loadKind(const std::string& path, const std::string& text, const char* kind) {
+  LoadResult<Node> doc = parseYamlText(path, text);
   if (!doc.ok()) return doc;
   const Node* k = doc.value->find("kind");
   if (k != nullptr && !(k->isScalar() && k->text == kind)) {
@@ -204,7 +217,13 @@ bool isKnownMetric(const std::string& metric) {
 }
 
 LoadResult<CaseFile> loadCaseFile(const std::string& path) {
-  LoadResult<Node> doc = loadKind(path, "cases");
+  LoadResult<std::string> text = readTextFile(path);
+  if (!text.ok()) return LoadResult<CaseFile>::failure(std::move(text.diagnostics));
+  return loadCaseText(path, *text.value);
+}
+
+LoadResult<CaseFile> loadCaseText(const std::string& path, const std::string& text) {
+  LoadResult<Node> doc = loadKind(path, text, "cases");
   if (!doc.ok()) return LoadResult<CaseFile>::failure(std::move(doc.diagnostics));
   Diagnostics diags;
   CaseFile out;
@@ -266,7 +285,13 @@ LoadResult<CaseFile> loadCaseFile(const std::string& path) {
 }
 
 LoadResult<SweepFile> loadSweepFile(const std::string& path) {
-  LoadResult<Node> doc = loadKind(path, "sweep");
+  LoadResult<std::string> text = readTextFile(path);
+  if (!text.ok()) return LoadResult<SweepFile>::failure(std::move(text.diagnostics));
+  return loadSweepText(path, *text.value);
+}
+
+LoadResult<SweepFile> loadSweepText(const std::string& path, const std::string& text) {
+  LoadResult<Node> doc = loadKind(path, text, "sweep");
   if (!doc.ok()) return LoadResult<SweepFile>::failure(std::move(doc.diagnostics));
   Diagnostics diags;
   SweepFile out;
@@ -312,6 +337,12 @@ LoadResult<SweepFile> loadSweepFile(const std::string& path) {
         values.push_back(&v);
       }
       axes.emplace_back(e.key, values);
+    }
+    double product = 1.0;
+    for (const auto& axis : axes) product *= static_cast<double>(axis.second.size());
+    if (product > kMaxSweepRuns) {
+      diags.error(grid->mark, "sweep grid: its axes make " + num(product) + " runs, more than the limit of " +
+                                  num(kMaxSweepRuns));
     }
     if (diags.empty()) {
       for (const auto& [axis_path, values] : axes) {

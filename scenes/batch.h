@@ -63,5 +63,9 @@ bool robotIsPreset(const std::string& name);
 
 LoadResult<CaseFile> loadCaseFile(const std::string& path);
 LoadResult<SweepFile> loadSweepFile(const std::string& path);
+// The same for text already in memory, as if read from `path` (marks, and
+// the directory that scene references are relative to).
+LoadResult<CaseFile> loadCaseText(const std::string& path, const std::string& text);
+LoadResult<SweepFile> loadSweepText(const std::string& path, const std::string& text);
 
 }  // namespace vine::scenes

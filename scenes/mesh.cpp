@@ -6,12 +6,24 @@
 #include <algorithm>
 #include <assimp/Importer.hpp>
 #include <cctype>
+#include <cstring>
+#include <fstream>
+#include <functional>
+
+#include "scenes/isolated_call.h"
+#include "scenes/schema.h"
 
 namespace vine::scenes {
 
 namespace fs = std::filesystem;
 
 namespace {
+
+std::string lowerExtension(const std::string& path) {
+  std::string ext = fs::path(path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext;
+}
 
 bool isInside(const fs::path& file, const fs::path& root) {
   const auto [r, f] = std::mismatch(root.begin(), root.end(), file.begin(), file.end());
@@ -52,18 +64,26 @@ ResolvedPath resolveAssetPath(const AssetRoots& roots, const std::string& scene_
 }
 
 bool isSupportedMeshExtension(const std::string& path) {
-  std::string ext = fs::path(path).extension().string();
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  const std::string ext = lowerExtension(path);
   return ext == ".obj" || ext == ".stl" || ext == ".ply" || ext == ".gltf" || ext == ".glb";
 }
 
-MeshLoad loadTriangleMesh(const std::string& path, double scale) {
-  Assimp::Importer importer;
-  // PreTransformVertices bakes the node hierarchy into world-of-file
-  // coordinates, so multi-node glTF files arrive as placed by their author.
-  const aiScene* scene = importer.ReadFile(
-      path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_PreTransformVertices |
-                aiProcess_SortByPType);
+namespace {
+
+// PreTransformVertices bakes the node hierarchy into world-of-file
+// coordinates, so multi-node glTF files arrive as placed by their author;
+// ValidateDataStructure makes assimp refuse a file whose indices or counts
+// do not hold together instead of handing them on.
+constexpr unsigned kImportFlags =
+    aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_PreTransformVertices | aiProcess_SortByPType |
+    aiProcess_ValidateDataStructure;
+
+std::string vertexText(const Eigen::Vector3d& v) {
+  return "(" + num(v.x()) + ", " + num(v.y()) + ", " + num(v.z()) + ")";
+}
+
+MeshLoad collectTriangles(const aiScene* scene, const Assimp::Importer& importer, const std::string& name,
+                          double scale) {
   if (scene == nullptr) return {std::nullopt, std::string("cannot read mesh: ") + importer.GetErrorString()};
   TriangleMesh out;
   for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
@@ -71,19 +91,134 @@ MeshLoad loadTriangleMesh(const std::string& path, double scale) {
     const auto base = static_cast<std::uint32_t>(out.vertices_m.size());
     for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
       const aiVector3D& p = mesh->mVertices[v];
-      out.vertices_m.emplace_back(scale * static_cast<double>(p.x), scale * static_cast<double>(p.y),
-                                  scale * static_cast<double>(p.z));
+      const Eigen::Vector3d file_units(static_cast<double>(p.x), static_cast<double>(p.y), static_cast<double>(p.z));
+      const Eigen::Vector3d si = scale * file_units;
+      // Bullet builds its trees from these; one NaN there poisons every contact.
+      if (!si.allFinite()) {
+        const std::string where = file_units.allFinite() ? " after scaling by " + num(scale) : "";
+        return {std::nullopt, "mesh has a vertex that is not finite" + where + ": " + vertexText(file_units) +
+                                  " in '" + name + "'"};
+      }
+      out.vertices_m.push_back(si);
     }
     for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
       const aiFace& face = mesh->mFaces[f];
       if (face.mNumIndices != 3) continue;  // points and lines of mixed files
+      for (unsigned k = 0; k < 3; ++k) {
+        if (face.mIndices[k] >= mesh->mNumVertices) {
+          return {std::nullopt, "mesh face " + std::to_string(f) + " refers to vertex " +
+                                    std::to_string(face.mIndices[k]) + " of " + std::to_string(mesh->mNumVertices) +
+                                    " in '" + name + "'"};
+        }
+      }
       const std::array<std::uint32_t, 3> tri{base + face.mIndices[0], base + face.mIndices[1], base + face.mIndices[2]};
       if (tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2]) continue;
       out.triangles.push_back(tri);
     }
   }
-  if (out.triangles.empty()) return {std::nullopt, "mesh has no triangles: '" + path + "'"};
+  if (out.triangles.empty()) return {std::nullopt, "mesh has no triangles: '" + name + "'"};
   return {std::move(out), ""};
+}
+
+// The child's answer on the pipe: 'E' and the error text, or 'M', the vertex
+// and triangle counts (std::uint64_t) and their raw doubles and indices.
+std::string encode(const MeshLoad& load) {
+  if (!load.mesh) return "E" + load.error;
+  const std::uint64_t nv = load.mesh->vertices_m.size();
+  const std::uint64_t nt = load.mesh->triangles.size();
+  std::string out = "M";
+  out.append(reinterpret_cast<const char*>(&nv), sizeof nv);
+  out.append(reinterpret_cast<const char*>(&nt), sizeof nt);
+  for (const Eigen::Vector3d& v : load.mesh->vertices_m) out.append(reinterpret_cast<const char*>(v.data()), 3 * sizeof(double));
+  for (const auto& t : load.mesh->triangles) out.append(reinterpret_cast<const char*>(t.data()), sizeof t);
+  return out;
+}
+
+MeshLoad decode(const std::string& bytes, const std::string& name) {
+  const MeshLoad malformed{std::nullopt, "the mesh reader's answer for '" + name + "' is malformed"};
+  if (bytes.empty()) return malformed;
+  if (bytes[0] == 'E') return {std::nullopt, bytes.substr(1)};
+  std::uint64_t nv = 0;
+  std::uint64_t nt = 0;
+  if (bytes[0] != 'M' || bytes.size() < 1 + 2 * sizeof nv) return malformed;
+  std::memcpy(&nv, bytes.data() + 1, sizeof nv);
+  std::memcpy(&nt, bytes.data() + 1 + sizeof nv, sizeof nt);
+  const std::size_t head = 1 + 2 * sizeof nv;
+  const std::size_t vertex_bytes = 3 * sizeof(double);
+  const std::size_t triangle_bytes = sizeof(std::array<std::uint32_t, 3>);
+  if (nv > bytes.size() / vertex_bytes || nt > bytes.size() / triangle_bytes ||
+      bytes.size() != head + nv * vertex_bytes + nt * triangle_bytes) {
+    return malformed;
+  }
+  TriangleMesh mesh;
+  mesh.vertices_m.resize(nv);
+  mesh.triangles.resize(nt);
+  const char* p = bytes.data() + head;
+  for (Eigen::Vector3d& v : mesh.vertices_m) {
+    std::memcpy(v.data(), p, vertex_bytes);
+    p += vertex_bytes;
+  }
+  for (auto& t : mesh.triangles) {
+    std::memcpy(t.data(), p, triangle_bytes);
+    p += triangle_bytes;
+  }
+  return {std::move(mesh), ""};
+}
+
+// assimp 5.2's PLY reader never returns on a header without its
+// end_header line (found by tests/fuzz); such a file is refused before
+// assimp sees it, rather than after the time limit.
+constexpr std::size_t kPlyHeaderMaxBytes = 1 << 16;
+
+std::string plyHeaderProblem(std::string_view head, const std::string& name) {
+  for (std::size_t at = head.find("end_header"); at != std::string_view::npos; at = head.find("end_header", at + 1)) {
+    const bool starts_line = at > 0 && head[at - 1] == '\n';
+    const std::size_t after = at + std::string_view("end_header").size();
+    const bool ends_line = after < head.size() && (head[after] == '\n' || head[after] == '\r');
+    if (starts_line && ends_line) return "";
+  }
+  return "cannot read mesh '" + name + "': its PLY header has no end_header line in the first " +
+         std::to_string(kPlyHeaderMaxBytes) + " bytes";
+}
+
+MeshLoad readIsolated(const std::function<MeshLoad()>& read, const std::string& name, double time_limit_s) {
+  const IsolatedResult r = runIsolated([&read] { return encode(read()); }, time_limit_s);
+  if (!r.output) return {std::nullopt, "cannot read mesh '" + name + "': the reader (assimp) " + r.error};
+  return decode(*r.output, name);
+}
+
+}  // namespace
+
+MeshLoad loadTriangleMesh(const std::string& path, double scale, double time_limit_s) {
+  if (lowerExtension(path) == ".ply") {
+    std::ifstream in(path, std::ios::binary);
+    std::string head(kPlyHeaderMaxBytes, '\0');
+    in.read(head.data(), static_cast<std::streamsize>(head.size()));
+    head.resize(static_cast<std::size_t>(in.gcount()));
+    if (std::string problem = plyHeaderProblem(head, path); !problem.empty()) return {std::nullopt, problem};
+  }
+  return readIsolated(
+      [&] {
+        Assimp::Importer importer;
+        return collectTriangles(importer.ReadFile(path, kImportFlags), importer, path, scale);
+      },
+      path, time_limit_s);
+}
+
+MeshLoad loadTriangleMeshFromMemory(const void* data, std::size_t size, const std::string& extension,
+                                    const std::string& name, double scale, double time_limit_s) {
+  const std::string hint = extension.empty() || extension.front() != '.' ? extension : extension.substr(1);
+  if (lowerExtension("x." + hint) == ".ply") {
+    const std::string_view bytes(static_cast<const char*>(data), std::min(size, kPlyHeaderMaxBytes));
+    if (std::string problem = plyHeaderProblem(bytes, name); !problem.empty()) return {std::nullopt, problem};
+  }
+  return readIsolated(
+      [&] {
+        Assimp::Importer importer;
+        return collectTriangles(importer.ReadFileFromMemory(data, size, kImportFlags, hint.c_str()), importer, name,
+                                scale);
+      },
+      name, time_limit_s);
 }
 
 }  // namespace vine::scenes

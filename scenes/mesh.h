@@ -38,11 +38,21 @@ ResolvedPath resolveAssetPath(const AssetRoots& roots, const std::string& scene_
 bool isSupportedMeshExtension(const std::string& path);
 
 // All triangles of all meshes in the file, node transforms applied, scaled
-// by `scale` (file units -> m). Error text on failure.
+// by `scale` (file units -> m). Error text on failure: the file cannot be
+// read, has no triangles, or has a vertex that is not finite (NaN or inf in
+// the file, or a finite value that the scale overflows). assimp reads the
+// file in a child process (isolated_call.h), so a file that hangs or crashes
+// it is an error too, after at most time_limit_s [s].
 struct MeshLoad {
   std::optional<TriangleMesh> mesh;
   std::string error;
 };
-MeshLoad loadTriangleMesh(const std::string& path, double scale);
+inline constexpr double kMeshReadLimitS = 60.0;  // a 10^6-triangle OBJ reads in about 2 s here
+MeshLoad loadTriangleMesh(const std::string& path, double scale, double time_limit_s = kMeshReadLimitS);
+
+// The same from bytes in memory; `extension` (".obj", ".stl", ...) tells
+// assimp the format, `name` is used in messages. For the fuzz harness.
+MeshLoad loadTriangleMeshFromMemory(const void* data, std::size_t size, const std::string& extension,
+                                    const std::string& name, double scale, double time_limit_s = kMeshReadLimitS);
 
 }  // namespace vine::scenes

@@ -29,6 +29,11 @@ struct RobotConfig {
   model::base_station::BaseStationParams station{};
 };
 
+// The everted length a run starts from [m]: the tube is clamped to the base
+// and folded, so a short stub is out before growth starts, 0.1 m or two
+// links, whichever is longer.
+double initialLength(const RobotConfig& robot);
+
 // Names accepted as presets.
 const std::vector<std::string>& robotPresetNames();
 

@@ -11,6 +11,13 @@ namespace vine::scenes {
 
 namespace {
 
+// The most links a body may be cut into. The presets have 300 (archaeology,
+// 7.5 m at 2.5 cm) and 400 (competition, 10 m); each link is a Bullet body
+// with a joint, and the step time grows with their number, so a typo in
+// link_length (0.001 mm) would otherwise start a run that never ends.
+// 5x the presets' count leaves room for finer discretisation studies.
+constexpr double kMaxLinks = 2000.0;
+
 void readIf(std::optional<double> v, double& field) {
   if (v) field = *v;
 }
@@ -98,6 +105,8 @@ void readStation(const Node& n, RobotConfig& rc, Diagnostics& diags) {
 
 }  // namespace
 
+double initialLength(const RobotConfig& robot) { return std::max(0.1, 2.0 * robot.body.link_length_m); }
+
 const std::vector<std::string>& robotPresetNames() {
   static const std::vector<std::string> names{"competition", "archaeology"};
   return names;
@@ -128,6 +137,9 @@ std::optional<RobotConfig> compileRobot(const Node& root, const std::string& sou
   model::RobotDescription& b = rc.body;
   controller::ControllerConfig& c = rc.controller;
 
+  // Where a link count over the limit is reported: the link length if the
+  // file gives one, else the body length, else the robot as a whole.
+  SourceMark discretisation_mark = r.mark();
   bool explicit_wall_areal = false;
   bool explicit_act_areal = false;
   bool explicit_torsion = false;
@@ -136,6 +148,7 @@ std::optional<RobotConfig> compileRobot(const Node& root, const std::string& sou
     readIf(m.quantity("radius", dim::length(), Need::Optional, Range::positive()), b.body_radius_m);
     readIf(m.quantity("wall_thickness", dim::length(), Need::Optional, Range::positive()), b.wall_thickness_m);
     readIf(m.quantity("length_max", dim::length(), Need::Optional, Range::positive()), b.body_length_max_m);
+    if (m.hasQuantity("length_max", dim::length())) discretisation_mark = m.markOf(m.keyOf("length_max", dim::length()));
     readIf(m.quantity("pressure_max", dim::pressure(), Need::Optional, Range::positive()), b.pressure_max_pa);
     readIf(m.quantity("steering_pressure_max", dim::pressure(), Need::Optional, Range::positive()),
            b.steering_pressure_max_pa);
@@ -184,6 +197,7 @@ std::optional<RobotConfig> compileRobot(const Node& root, const std::string& sou
   if (const Node* n = r.node("discretisation")) {
     MapReader m(*n, diags, "robot discretisation");
     readIf(m.quantity("link_length", dim::length(), Need::Optional, Range::positive()), b.link_length_m);
+    if (m.hasQuantity("link_length", dim::length())) discretisation_mark = m.markOf(m.keyOf("link_length", dim::length()));
     // The file gives the two constants per joint, at its link length; the description keeps them per body length
     // (a joint spans l), so a link length given alone keeps the preset's damping and twist per body length.
     if (const auto c_joint = m.number("joint_damping_nms_per_rad", Need::Optional, Range::nonNegative())) {
@@ -193,6 +207,13 @@ std::optional<RobotConfig> compileRobot(const Node& root, const std::string& sou
     explicit_torsion = k.has_value();
     if (k) b.torsional_rigidity_nm2_per_rad = *k * b.link_length_m;
     m.finish();
+  }
+  if (const double links = b.link_length_m > 0.0 ? std::ceil(b.body_length_max_m / b.link_length_m) : 0.0;
+      links > kMaxLinks) {
+    diags.error(discretisation_mark, "robot discretisation: link_length " + num(b.link_length_m) + " m over length_max " +
+                                         num(b.body_length_max_m) + " m gives " + num(links) +
+                                         " links, more than the limit of " + num(kMaxLinks) + " (link_length >= " +
+                                         num(b.body_length_max_m / kMaxLinks) + " m for this body)");
   }
 
   // Values the presets derive from others follow those others unless given:

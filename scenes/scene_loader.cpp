@@ -8,7 +8,9 @@
 
 #include "scenes/mesh.h"
 #include "scenes/schema.h"
+#include "scenes/start_clearance.h"
 #include "scenes/teleop_loader.h"
+#include "scenes/text_file.h"
 #include "scenes/yaml_document.h"
 
 namespace vine::scenes {
@@ -569,7 +571,14 @@ void checkUniqueNames(const Node* list, const std::string& what, Diagnostics& di
 
 LoadResult<Scene> loadScene(const std::string& path, const std::vector<Override>& overrides,
                             const SceneLoadOptions& options) {
-  LoadResult<Node> doc = parseYamlFile(path);
+  LoadResult<std::string> text = readTextFile(path);
+  if (!text.ok()) return LoadResult<Scene>::failure(std::move(text.diagnostics));
+  return loadSceneText(path, *text.value, overrides, options);
+}
+
+LoadResult<Scene> loadSceneText(const std::string& path, const std::string& text,
+                                const std::vector<Override>& overrides, const SceneLoadOptions& options) {
+  LoadResult<Node> doc = parseYamlText(path, text);
   if (!doc.ok()) return LoadResult<Scene>::failure(std::move(doc.diagnostics));
   Node& root = *doc.value;
   Diagnostics diags;
@@ -774,6 +783,8 @@ LoadResult<Scene> loadScene(const std::string& path, const std::vector<Override>
   }
   if (const Node* s = r.node("scoring")) scene.scoring = compileScoring(*s, scene.obstacles, listed, diags);
   r.finish();
+  // Where the robot starts can be judged only once everything else compiled.
+  if (diags.empty()) checkStartClearance(scene, obstacle_list, root.find("robot"), diags);
 
   if (!diags.empty()) return LoadResult<Scene>::failure(diags.take());
   return LoadResult<Scene>::success(std::move(scene));

@@ -26,4 +26,9 @@ struct SceneLoadOptions {
 LoadResult<Scene> loadScene(const std::string& path, const std::vector<Override>& overrides = {},
                             const SceneLoadOptions& options = {});
 
+// The same for scene text already in memory, as if read from `path` (marks,
+// and the directory that robot, teleop and mesh references are relative to).
+LoadResult<Scene> loadSceneText(const std::string& path, const std::string& text,
+                                const std::vector<Override>& overrides = {}, const SceneLoadOptions& options = {});
+
 }  // namespace vine::scenes

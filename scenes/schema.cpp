@@ -250,6 +250,10 @@ std::optional<double> MapReader::quantity(std::string_view base, const Dimension
     return std::nullopt;
   }
   const double si = *v * to_si;
+  if (!std::isfinite(si)) {
+    error(key, what_ + ": '" + key + "' is " + num(*v) + ", too large to convert to " + std::string(d.si_name));
+    return std::nullopt;
+  }
   if (!range.contains(si)) {
     const std::string unit(key.substr(base.size() + 1));
     error(key, what_ + ": '" + key + "' must be " + describeRange(range, to_si, unit) + ", got " +

@@ -2,6 +2,8 @@
 # Installs the Debian bookworm packages vinesim needs, only those missing.
 # Runs as root (or through sudo when it is available). Idempotent: a second
 # run with everything present does nothing and touches no network.
+#   install-deps.sh          what the build, the test suite and the main job need
+#   install-deps.sh --fuzz   also clang and libFuzzer, for scripts/fuzz.sh
 set -euo pipefail
 
 packages=(
@@ -18,6 +20,10 @@ packages=(
   gnuplot-nox                          # figures: plots of a run (scripts/plot_trajectory.sh)
   slurm-wlm munge                      # one-node Slurm for ctest batch.slurm_job_array (docs/batch.md)
 )
+
+if [ "${1:-}" = "--fuzz" ]; then
+  packages+=(clang libfuzzer-14-dev)   # the libFuzzer harnesses of tests/fuzz (scripts/fuzz.sh)
+fi
 
 missing=()
 for p in "${packages[@]}"; do

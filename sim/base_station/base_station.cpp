@@ -6,6 +6,7 @@
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
+#include <cstdlib>
 #include <stdexcept>
 #include <string>
 
@@ -53,7 +54,12 @@ using LinSolPtr = std::unique_ptr<std::remove_pointer_t<SUNLinearSolver>, LinSol
 using CvodePtr = std::unique_ptr<void, CvodeDeleter>;
 
 void check(int flag, const char* what) {
-  if (flag < 0) throw std::runtime_error(std::string("CVODE: ") + what + " failed with flag " + std::to_string(flag));
+  if (flag < 0) {
+    char* name = CVodeGetReturnFlagName(flag);  // malloc'ed by SUNDIALS
+    const std::string text = name != nullptr ? name : std::to_string(flag);
+    std::free(name);
+    throw std::runtime_error(std::string("CVODE: ") + what + " failed with " + text);
+  }
 }
 
 }  // namespace

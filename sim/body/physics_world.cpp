@@ -2,6 +2,8 @@
 
 #include <utility>
 
+#include "sim/body/bullet_shared_state.h"
+
 #ifndef BT_USE_DOUBLE_PRECISION
 #error "vinesim needs the double-precision Bullet build (bullet-float64)"
 #endif
@@ -98,7 +100,7 @@ btRigidBody* PhysicsWorld::addDynamic(std::unique_ptr<btCollisionShape> shape, c
   s->calculateLocalInertia(mass_kg, inertia);
   auto motion = std::make_unique<btDefaultMotionState>(pose);
   btRigidBody::btRigidBodyConstructionInfo ci(mass_kg, motion.get(), s, inertia);
-  auto body = std::make_unique<btRigidBody>(ci);
+  auto body = makeRigidBody(ci);
   applySurface(*body, surface);
   btRigidBody* raw = body.get();
   world_->addRigidBody(raw);

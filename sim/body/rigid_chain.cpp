@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "model/squeeze.h"
+#include "sim/body/bullet_shared_state.h"
 
 namespace vine::sim {
 
@@ -58,7 +59,7 @@ RigidChain::RigidChain(PhysicsWorld& world, const ChainGeometry& geometry)
   const Eigen::Vector3d& p = geometry.base_position_m;
   btRigidBody::btRigidBodyConstructionInfo ci(0.0, nullptr, nullptr, btVector3(0, 0, 0));
   ci.m_startWorldTransform = btTransform(btQuaternion(q.x(), q.y(), q.z(), q.w()), btVector3(p.x(), p.y(), p.z()));
-  base_ = std::make_unique<btRigidBody>(ci);
+  base_ = makeRigidBody(ci);
 }
 
 RigidChain::~RigidChain() {
@@ -83,7 +84,7 @@ std::unique_ptr<btRigidBody> RigidChain::makePiece(const BodyKinematics& k, bool
   ci.m_friction = 1.0;  // the environment's coefficient is the pair coefficient (Bullet multiplies them)
   ci.m_rollingFriction = geometry_.rolling_friction_m;
   ci.m_restitution = 0.0;
-  auto body = std::make_unique<btRigidBody>(ci);
+  auto body = makeRigidBody(ci);
   body->setLinearVelocity(toBt(k.linear_velocity_mps));
   body->setAngularVelocity(toBt(k.angular_velocity_radps));
   body->setInterpolationLinearVelocity(body->getLinearVelocity());

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sim/body/bullet_shared_state.h"
 #include "sim/body/vine_joint.h"
 
 namespace vine::sim {
@@ -86,6 +87,8 @@ btScalar WarmStartSolver::solveGroupCacheFriendlySetup(btCollisionObject** bodie
                                                        const btContactSolverInfo& info, btIDebugDraw* debug) {
   const btScalar r = btSequentialImpulseConstraintSolver::solveGroupCacheFriendlySetup(
       bodies, num_bodies, manifolds, num_manifolds, constraints, num_constraints, info, debug);
+  // Bullet's split-impulse row counts its calls in a global; this one does not (bullet_shared_state.h).
+  m_resolveSplitPenetrationImpulse = splitPenetrationRowWithoutCount;
   // Rows of one constraint are contiguous and in getInfo2 order; count the row index within the constraint.
   const VineJoint* previous = nullptr;
   int row_index = 0;

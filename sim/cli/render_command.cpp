@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 
 #include "sim/cli/run_command.h"
@@ -16,6 +17,7 @@
 #include "sim/render/video.h"
 #include "sim/run/render_adapter.h"
 #include "sim/run/scenario.h"
+#include "sim/run/summary.h"
 
 namespace vine::cli {
 namespace {
@@ -67,7 +69,8 @@ int renderScene(const RenderCommandOptions& o) {
     fmt::print(stderr, "--size:1:1: error: {}\n", e.what());
     return kExitBadInput;
   }
-  if (o.fps < 0.0 || o.fps > 240.0) {
+  if (!checkDurationOption(o.duration_s)) return kExitBadInput;
+  if (!(o.fps >= 0.0 && o.fps <= 240.0)) {
     fmt::print(stderr, "--fps:1:1: error: frame rate must be in (0, 240]\n");
     return kExitBadInput;
   }
@@ -87,8 +90,8 @@ int renderScene(const RenderCommandOptions& o) {
   const scenes::Scene& scene = *loaded;
 
   // The run lasts to the last requested frame.
-  double duration = o.duration_s > 0.0 ? o.duration_s : scene.duration_s;
-  if (o.fps <= 0.0 && !o.at_s.empty() && o.duration_s <= 0.0) {
+  double duration = o.duration_s.value_or(scene.duration_s);
+  if (o.fps <= 0.0 && !o.at_s.empty() && !o.duration_s) {
     duration = *std::max_element(o.at_s.begin(), o.at_s.end());
   }
   const double h = scene.physics_step_s;
@@ -147,6 +150,8 @@ int renderScene(const RenderCommandOptions& o) {
     return kExitBadInput;
   }
 
+  // Frames rendered so far, for render.json: file name and simulated time.
+  nlohmann::ordered_json frames = nlohmann::ordered_json::array();
   try {
     auto renderer = render::makeRenderer(backend, size->w, size->h);
     // Frame sequences are encoded on a second thread at the fast level;
@@ -156,8 +161,9 @@ int renderScene(const RenderCommandOptions& o) {
     if (sequence) writer.emplace(render::kPngLevelFrames, 4);
     std::unique_ptr<render::VideoPipe> video;
     if (ffmpeg) video = std::make_unique<render::VideoPipe>(*ffmpeg, o.video, size->w, size->h, o.fps);
+    const InterruptFlag interrupt;
     std::size_t next = 0;
-    while (next < jobs.size()) {
+    while (next < jobs.size() && !interrupt.raised()) {
       while (next < jobs.size() && jobs[next].step <= scenario->twin().steps()) {
         const auto frame = sim::renderFrame(base, scene, *scenario, o.overlay);
         const auto camera = render::selectCamera(o.camera, frame, named, aspect);
@@ -168,23 +174,38 @@ int renderScene(const RenderCommandOptions& o) {
         } else {
           render::writePng(jobs[next].file, image, render::kPngLevelFigure);
         }
+        frames.push_back({{"file", jobs[next].file.filename().string()}, {"t_s", scenario->twin().time()}});
         ++next;
       }
       if (next >= jobs.size()) break;
       const auto status = scenario->step();
-      if (status == sim::RunStatus::Diverged) {
-        fmt::print(stderr, "vinesim: error: the simulation diverged at t = {:.3f} s: {}\n", scenario->twin().time(),
-                   scenario->divergence());
-        return kExitFailed;
-      }
+      if (status == sim::RunStatus::Diverged) break;
       if (status != sim::RunStatus::Running) {
         // The run ended early (goal reached, stalled): the remaining frames show its final state.
         for (std::size_t k = next; k < jobs.size(); ++k) jobs[k].step = scenario->twin().steps();
       }
     }
+    const bool incomplete = next < jobs.size();
+    // The frames made so far are kept (each PNG is written whole or not at all).
     if (writer) writer->finish();
     if (video) video->finish();
-    if (!o.quiet) {
+    if (!single_file) {
+      nlohmann::ordered_json j{{"scene", scene.name},           {"camera", o.camera},
+                               {"size_px", {size->w, size->h}}, {"frames_planned", jobs.size()},
+                               {"frames_written", frames.size()}, {"sim_time_s", scenario->twin().time()},
+                               {"incomplete", incomplete},      {"frames", frames}};
+      if (!scenario->divergence().empty()) j["divergence"] = scenario->divergence();
+      sim::writeFileAtomically((out / "render.json").string(), j.dump(2) + "\n");
+    }
+    if (scenario->status() == sim::RunStatus::Diverged) {
+      fmt::print(stderr, "vinesim: error: the simulation diverged at t = {:.3f} s: {} ({} of {} frames written)\n",
+                 scenario->twin().time(), scenario->divergence(), frames.size(), jobs.size());
+      return kExitFailed;
+    }
+    if (incomplete) {
+      fmt::print(stderr, "{}: interrupted at t = {:.3f} s: {} of {} frames written\n", scene.name,
+                 scenario->twin().time(), frames.size(), jobs.size());
+    } else if (!o.quiet) {
       fmt::print("{}: {} frame(s) from camera '{}' at {}x{} ({})\n", scene.name, jobs.size(), o.camera, size->w,
                  size->h, renderer->description());
     }

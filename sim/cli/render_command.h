@@ -4,6 +4,7 @@
 // them to video through ffmpeg. Rendering reads the captured state only.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,7 +20,7 @@ struct RenderCommandOptions {
   std::string out;                  // --out PATH: a .png for one frame, else a directory
   std::string video;                // --video FILE.mp4
   std::vector<std::string> sets;    // --set PATH=VALUE
-  double duration_s = 0.0;          // --duration (<= 0: the scene's, or the last --at)
+  std::optional<double> duration_s;  // --duration [s] (none: the scene's, or the last --at)
   std::string backend = "osmesa";   // --gl osmesa|egl
   bool overlay = false;             // --overlay
   bool quiet = false;

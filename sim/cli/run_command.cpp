@@ -3,7 +3,9 @@
 #include <fmt/core.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <filesystem>
 #include <fstream>
@@ -23,11 +25,13 @@ constexpr int kExitOk = 0;
 constexpr int kExitBadInput = 2;
 constexpr int kExitDiverged = 3;
 
-// Set by SIGINT. A signal handler can only talk to the program through an
-// object of static storage of type volatile sig_atomic_t; this is that one
-// object, read by the stepping loop between steps.
-volatile std::sig_atomic_t g_interrupted = 0;
-extern "C" void onInterrupt(int) { g_interrupted = 1; }
+// Set by SIGINT and SIGTERM. A signal handler can only talk to the program
+// through an object of static storage that is a lock-free atomic (or a
+// volatile sig_atomic_t, which other threads may not read); this is that one
+// object, read by InterruptFlag::raised() between steps, from any thread.
+std::atomic<bool> g_interrupted{false};
+static_assert(std::atomic<bool>::is_always_lock_free);
+extern "C" void onInterrupt(int) { g_interrupted.store(true); }
 
 void printDiagnostics(const std::vector<scenes::Diagnostic>& diags) {
   for (const auto& d : diags) fmt::print(stderr, "{}\n", scenes::formatDiagnostic(d));
@@ -55,6 +59,26 @@ void printObstacleTable(const sim::Scenario& scenario) {
 }
 
 }  // namespace
+
+InterruptFlag::InterruptFlag() {
+  g_interrupted.store(false);
+  previous_int_ = std::signal(SIGINT, onInterrupt);
+  previous_term_ = std::signal(SIGTERM, onInterrupt);
+}
+
+InterruptFlag::~InterruptFlag() {
+  std::signal(SIGINT, previous_int_);
+  std::signal(SIGTERM, previous_term_);
+}
+
+bool InterruptFlag::raised() const { return g_interrupted.load(); }
+
+bool checkDurationOption(const std::optional<double>& duration_s) {
+  if (!duration_s || (std::isfinite(*duration_s) && *duration_s > 0.0)) return true;
+  fmt::print(stderr, "--duration:1:1: error: duration must be a positive, finite number of seconds, got {}\n",
+             *duration_s);
+  return false;
+}
 
 std::optional<scenes::Scene> loadSceneForCli(const std::string& scene_path, const std::vector<std::string>& sets,
                                              const std::string& robot, const std::string& teleop) {
@@ -94,16 +118,13 @@ std::unique_ptr<sim::Scenario> makeScenarioForCli(const scenes::Scene& scene, co
 }
 
 int runScene(const RunOptions& options, const std::string& vinesim_version) {
+  if (!checkDurationOption(options.duration_s)) return kExitBadInput;
   const auto loaded = loadSceneForCli(options.scene, options.sets, options.robot, options.teleop);
   if (!loaded) return kExitBadInput;
   const scenes::Scene& scene = *loaded;
-  if (options.duration_s < 0.0) {
-    fmt::print(stderr, "--duration:1:1: error: duration must be positive\n");
-    return kExitBadInput;
-  }
 
   sim::ScenarioSettings settings;
-  settings.duration_s = options.duration_s;
+  settings.duration_s = options.duration_s.value_or(0.0);
   const auto scenario = makeScenarioForCli(scene, settings, options.scene);
   if (!scenario) return kExitBadInput;
 
@@ -131,17 +152,20 @@ int runScene(const RunOptions& options, const std::string& vinesim_version) {
   const long log_every = std::max(1L, std::lround(1.0 / (scene.log_rate_hz * scene.physics_step_s)));
   const long control_every = std::max(1L, std::lround(scene.control_period_s / scene.physics_step_s));
   const bool progress = !options.quiet && isatty(STDERR_FILENO) != 0;
-  g_interrupted = 0;
-  const auto previous = std::signal(SIGINT, onInterrupt);
+  const InterruptFlag interrupt;
 
   sim::RunTiming timing;
   std::string internal_error;
   const auto start = std::chrono::steady_clock::now();
   auto last_draw = start;
+  // Every row reaches the file whole and at once (one flush per row), so a
+  // run killed at any moment leaves a trajectory.csv that parses to its
+  // last row.
   csv.write(twin);
+  traj.flush();
   try {
     while (scenario->status() == sim::RunStatus::Running) {
-      if (g_interrupted != 0) {
+      if (interrupt.raised()) {
         timing.incomplete = true;
         break;
       }
@@ -153,7 +177,11 @@ int runScene(const RunOptions& options, const std::string& vinesim_version) {
         record << fmt::format("{},{},{},{},{},{},{},{},{}\n", t_read, r.r_p, r.r_m, r.direction, r.q_w, r.q_x,
                               r.q_y, r.q_z, r.estop ? 1 : 0);
       }
-      if (twin.steps() % log_every == 0) csv.write(twin);
+      // A diverged step is not logged: the file ends at the last finite state.
+      if (scenario->status() != sim::RunStatus::Diverged && twin.steps() % log_every == 0) {
+        csv.write(twin);
+        traj.flush();
+      }
       if (progress) {
         const auto now = std::chrono::steady_clock::now();
         if (now - last_draw > std::chrono::milliseconds(250)) {
@@ -163,13 +191,13 @@ int runScene(const RunOptions& options, const std::string& vinesim_version) {
       }
     }
   } catch (const std::exception& e) {
-    // A failed integration (CVODE) is a diverged state: keep what was made.
+    // Outside the step (the scenario turns a failed step into a divergence):
+    // an internal error; keep what was made, marked incomplete.
     internal_error = e.what();
+    timing.incomplete = true;
   }
   timing.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::signal(SIGINT, previous);
   if (progress) fmt::print(stderr, "\n");
-  traj.flush();
 
   std::string summary;
   try {
@@ -180,8 +208,8 @@ int runScene(const RunOptions& options, const std::string& vinesim_version) {
     return kExitDiverged;
   }
   if (!internal_error.empty()) {
-    fmt::print(stderr, "vinesim: error: the simulation failed at t = {:.3f} s: {} (partial outputs in {})\n",
-               twin.time(), internal_error, out_dir);
+    fmt::print(stderr, "vinesim: internal error at t = {:.3f} s: {} (partial outputs in {})\n", twin.time(),
+               internal_error, out_dir);
     return kExitDiverged;
   }
   if (scenario->status() == sim::RunStatus::Diverged) {

@@ -16,7 +16,7 @@ struct RunOptions {
   std::string scene;
   std::string robot;                 // --robot PRESET|FILE ("" = the scene's)
   std::string teleop;                // --teleop FILE ("" = the scene's)
-  double duration_s = 0.0;           // --duration (<= 0: the scene's)
+  std::optional<double> duration_s;  // --duration [s] (none: the scene's)
   std::string out_dir;               // --out ("" = out/<scene name>)
   std::vector<std::string> sets;     // --set PATH=VALUE, in order
   std::string record;                // --record FILE: the raw readings, replayable with --teleop
@@ -24,6 +24,27 @@ struct RunOptions {
 };
 
 int runScene(const RunOptions& options, const std::string& vinesim_version);
+
+// A --duration, when given, must be a positive, finite number of seconds;
+// otherwise prints `--duration:1:1: error: ...` and returns false.
+bool checkDurationOption(const std::optional<double>& duration_s);
+
+// SIGINT and SIGTERM set a flag instead of ending the process, for as long
+// as an InterruptFlag lives (one at a time): a long command polls it between
+// steps, stops, and marks its outputs incomplete. The previous handlers come
+// back on destruction.
+class InterruptFlag {
+ public:
+  InterruptFlag();
+  ~InterruptFlag();
+  InterruptFlag(const InterruptFlag&) = delete;
+  InterruptFlag& operator=(const InterruptFlag&) = delete;
+  bool raised() const;
+
+ private:
+  void (*previous_int_)(int);
+  void (*previous_term_)(int);
+};
 
 // Parses the --set arguments and loads the scene with them and with the
 // --robot / --teleop replacements. On any problem prints one

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <random>
@@ -15,6 +16,7 @@
 #include "scenes/batch.h"
 #include "scenes/diagnostic.h"
 #include "sim/run/batch_run.h"
+#include "sim/cli/run_command.h"
 #include "sim/run/summary.h"
 
 namespace vine::cli {
@@ -176,11 +178,17 @@ int sweepRuns(const SweepOptions& options, const std::string& vinesim_version) {
 
   std::mutex mutex;  // guards done, failures and the progress lines
   std::size_t done = 0;
+  std::size_t interrupted = 0;
   std::vector<std::string> failures;
   std::vector<scenes::Diagnostic> bad_input;
+  // SIGINT / SIGTERM: the runs under way stop and are written marked
+  // incomplete, the others are not started; a second call resumes them.
+  const InterruptFlag interrupt;
+  const std::function<bool()> stop = [&interrupt] { return interrupt.raised(); };
   sim::runParallel(todo.size(), jobs, [&](std::size_t k) {
+    if (interrupt.raised()) return;
     const std::size_t i = todo[k];
-    sim::BatchRunResult r = sim::runToEnd(sweep.runs[i].run, nullptr, vinesim_version);
+    sim::BatchRunResult r = sim::runToEnd(sweep.runs[i].run, nullptr, vinesim_version, stop);
     if (r.exit_code == kExitBadInput) {
       std::lock_guard<std::mutex> lock(mutex);
       bad_input.insert(bad_input.end(), r.diagnostics.begin(), r.diagnostics.end());
@@ -192,6 +200,10 @@ int sweepRuns(const SweepOptions& options, const std::string& vinesim_version) {
     fs::create_directories(fs::path(path).parent_path());
     sim::writeFileAtomically(path, r.summary.dump(2) + "\n");
     std::lock_guard<std::mutex> lock(mutex);
+    if (r.interrupted) {
+      ++interrupted;
+      return;
+    }
     ++done;
     if (r.exit_code != kExitOk) failures.push_back(sweep.runs[i].name + ": " + r.error);
     if (!options.quiet) {
@@ -262,8 +274,9 @@ int sweepRuns(const SweepOptions& options, const std::string& vinesim_version) {
   }
   // Wall-clock fields stay in the per-run summaries: the tables hold only
   // what the simulation decides, so they are byte-identical for any --jobs.
-  const json results{{"sweep", sweep.name},       {"sweep_file", options.sweep}, {"runs_selected", selection.size()},
-                     {"runs_missing", missing},   {"columns", metric_cols},      {"runs", table}};
+  const json results{{"sweep", sweep.name},         {"sweep_file", options.sweep}, {"runs_selected", selection.size()},
+                     {"runs_missing", missing},     {"incomplete", interrupt.raised()},
+                     {"columns", metric_cols},      {"runs", table}};
   try {
     writeShared((fs::path(options.out_dir) / "results.csv").string(), csv);
     writeShared((fs::path(options.out_dir) / "results.json").string(), results.dump(2) + "\n");
@@ -272,6 +285,11 @@ int sweepRuns(const SweepOptions& options, const std::string& vinesim_version) {
     return kExitBadInput;
   }
   for (const auto& f : failures) fmt::print(stderr, "vinesim: error: {}\n", f);
+  if (interrupt.raised()) {
+    fmt::print(stderr, "sweep {}: interrupted: ran {}, stopped {} under way (kept, marked incomplete), {} not started; "
+                       "run the same command again to resume\n",
+               sweep.name, done, interrupted, todo.size() - done - interrupted);
+  }
   if (!options.quiet) {
     fmt::print("sweep {}: ran {}, skipped {} finished; results {}/results.csv ({} of {} runs{})\n", sweep.name, done,
                skipped, options.out_dir, selection.size() - missing, selection.size(),

@@ -86,7 +86,11 @@ void writePng(const std::filesystem::path& file, const Image& image, int zlib_le
       image.rgb.size() != static_cast<std::size_t>(image.width_px) * static_cast<std::size_t>(image.height_px) * 3) {
     throw std::invalid_argument("png: image is empty or its buffer does not match its size");
   }
-  std::unique_ptr<std::FILE, FileCloser> fp(std::fopen(file.c_str(), "wb"));
+  // Written under a temporary name and renamed, so that a render killed at
+  // any moment leaves each frame whole or absent, never half a PNG.
+  std::filesystem::path part = file;
+  part += ".part";
+  std::unique_ptr<std::FILE, FileCloser> fp(std::fopen(part.c_str(), "wb"));
   if (!fp) {
     throw std::invalid_argument("cannot write '" + file.string() + "': " + std::strerror(errno));
   }
@@ -98,6 +102,9 @@ void writePng(const std::filesystem::path& file, const Image& image, int zlib_le
   if (std::fclose(raw) != 0) {
     throw std::runtime_error("png: closing '" + file.string() + "' failed: " + std::strerror(errno));
   }
+  std::error_code ec;
+  std::filesystem::rename(part, file, ec);
+  if (ec) throw std::runtime_error("png: renaming '" + part.string() + "' failed: " + ec.message());
 }
 
 Image readPng(const std::filesystem::path& file) {

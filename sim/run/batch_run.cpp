@@ -23,7 +23,8 @@ const std::vector<std::string>& addedMetricKeys() {
   return keys;
 }
 
-BatchRunResult runToEnd(const scenes::RunSpec& spec, const TipPath* reference, const std::string& vinesim_version) {
+BatchRunResult runToEnd(const scenes::RunSpec& spec, const TipPath* reference, const std::string& vinesim_version,
+                        const std::function<bool()>& stop) {
   BatchRunResult r;
   auto loaded = scenes::loadScene(spec.scene, spec.overrides, scenes::SceneLoadOptions{spec.robot, spec.teleop});
   if (!loaded.ok()) {
@@ -44,15 +45,22 @@ BatchRunResult runToEnd(const scenes::RunSpec& spec, const TipPath* reference, c
   RunTiming timing;
   const auto start = std::chrono::steady_clock::now();
   try {
-    while (scenario->step() == RunStatus::Running) recorder.observe(*scenario);
-    recorder.observe(*scenario);  // the last step, which ended the run
+    while (scenario->step() == RunStatus::Running) {
+      recorder.observe(*scenario);
+      if (stop && stop()) {
+        r.interrupted = true;
+        break;
+      }
+    }
+    if (!r.interrupted) recorder.observe(*scenario);  // the last step, which ended the run
   } catch (const std::exception& e) {
-    // A failed integration (CVODE) is a diverged run: keep what was made.
+    // Outside the step (the scenario turns a failed step into a divergence):
+    // an internal error; keep what was made.
     r.exit_code = 3;
-    r.error = fmt::format("the simulation failed at t = {:.3f} s: {}", scenario->twin().time(), e.what());
+    r.error = fmt::format("internal error at t = {:.3f} s: {}", scenario->twin().time(), e.what());
   }
   timing.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  timing.incomplete = r.exit_code != 0;
+  timing.incomplete = r.exit_code != 0 || r.interrupted;
   try {
     r.metrics = recorder.finish(*scenario, reference);
     r.summary = nlohmann::json::parse(summaryJson(scene, *scenario, timing, vinesim_version));

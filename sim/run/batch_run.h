@@ -24,14 +24,18 @@ struct BatchRunResult {
   int exit_code = 0;                          // SPEC: 0 ran, 2 bad input, 3 diverged / internal error
   std::vector<scenes::Diagnostic> diagnostics;  // exit_code 2
   std::string error;                          // exit_code 3: what went wrong
+  bool interrupted = false;                   // `stop` ended the run early (exit_code stays 0)
   nlohmann::json summary;                     // summary.json + metric keys; null when exit_code 2
   RunMetrics metrics;
   TipPath tip_path;
 };
 
 // Runs spec to the end. `reference` (may be null): tip path for
-// tip_path_deviation_m. Never throws: failures are in the result.
-BatchRunResult runToEnd(const scenes::RunSpec& spec, const TipPath* reference, const std::string& vinesim_version);
+// tip_path_deviation_m. `stop` (may be empty) is asked between steps; when
+// it says true the run ends there, with `interrupted` set and the summary
+// marked incomplete. Never throws: failures are in the result.
+BatchRunResult runToEnd(const scenes::RunSpec& spec, const TipPath* reference, const std::string& vinesim_version,
+                        const std::function<bool()>& stop = {});
 
 // The value of a metric path (scenes::isKnownMetric names, plus the metric
 // keys added here) in a summary: numbers as is, booleans 0/1; none when the

@@ -79,9 +79,7 @@ TwinConfig twinConfig(const scenes::Scene& scene) {
   c.body.gravity_mps2 = scene.gravity_mps2;
   c.body.base_position_m = scene.robot_base.position_m;
   c.body.base_orientation = scene.robot_base.orientation;
-  // The everted stub the robot starts from: the tube is clamped to the base
-  // and folded, so a short length is out before growth starts.
-  c.body.initial_length_m = std::max(0.1, 2.0 * scene.robot.body.link_length_m);
+  c.body.initial_length_m = scenes::initialLength(scene.robot);
   c.controller = scene.robot.controller;
   c.station = scene.robot.station;
   c.physics_step_s = scene.physics_step_s;
@@ -106,6 +104,7 @@ Scenario::Scenario(const scenes::Scene& scene, const ScenarioSettings& settings)
     outcomes_.push_back(out);
   }
   initial_length_m_ = twin_->body().body().grownLength();
+  previous_tip_m_ = twin_->body().body().tipPosition();
   window_start_length_m_ = initial_length_m_;
 }
 
@@ -226,12 +225,21 @@ RunStatus Scenario::step() {
   readings_ = scene_.teleop->sample(
       twin_->time(), adc,
       scenes::OperatorView{body.tipPosition(), body.tipDirection(), scene_.robot_base.orientation});
-  twin_->step(readings_);
+  try {
+    twin_->step(readings_);
+  } catch (const std::exception& e) {
+    // A failed integration (CVODE gives up on the plant) is a diverged run:
+    // the caller keeps the outputs made so far, as for a NaN.
+    divergence_ = std::string("the step failed: ") + e.what();
+    status_ = RunStatus::Diverged;
+    return status_;
+  }
 
   const BaseStationState& s = twin_->station();
   const Eigen::Vector3d tip = twin_->body().body().tipPosition();
   if (!std::isfinite(s.p_body_pa) || !std::isfinite(s.length_m) || !tip.allFinite()) {
-    divergence_ = "non-finite state";
+    divergence_ = !tip.allFinite() ? "the tip position is not finite"
+                                   : "the base station's state is not finite (body pressure or everted length)";
     status_ = RunStatus::Diverged;
     return status_;
   }
@@ -239,6 +247,15 @@ RunStatus Scenario::step() {
   const double reach = (tip - scene_.robot_base.position_m).norm();
   if (reach > 2.0 * scene_.robot.body.body_length_max_m + 1.0) {
     divergence_ = "tip flew " + std::to_string(reach) + " m from the base";
+    status_ = RunStatus::Diverged;
+    return status_;
+  }
+  // So has one that moves faster than anything the robot does (it grows at
+  // centimetres per second; a whipping tip stays below metres per second).
+  const double tip_speed = (tip - previous_tip_m_).norm() / twin_->physicsStep();
+  previous_tip_m_ = tip;
+  if (tip_speed > kMaxTipSpeedMps) {
+    divergence_ = "the tip moved at " + std::to_string(tip_speed) + " m/s";
     status_ = RunStatus::Diverged;
     return status_;
   }

@@ -9,7 +9,10 @@
 //   estop         the e-stop has been held for estop_end_s;
 //   timeout       the duration is over and the scene has unmet goals;
 //   completed     the duration is over and the scene has no goals;
-//   diverged      a NaN or a blown-up state (the caller exits with code 3).
+//   diverged      a NaN, a blown-up state (the tip far beyond the body's
+//                 reach, or faster than kMaxTipSpeedMps), or a step that failed (CVODE
+//                 gave up); divergence() says which (the caller exits with
+//                 code 3).
 //
 // Ownership: owns the twin and the Bullet shapes and meshes it adds; keeps a
 // reference to the scene, which must outlive it. Units SI. Time advances only
@@ -27,6 +30,9 @@
 #include "sim/twin/twin.h"
 
 namespace vine::sim {
+
+// A tip faster than this has blown up [m/s] (see Scenario::step).
+inline constexpr double kMaxTipSpeedMps = 100.0;
 
 struct ScenarioSettings {
   double duration_s = 0.0;         // <= 0: the scene's duration
@@ -90,6 +96,7 @@ class Scenario {
   bool buckled_ = false;
   std::string divergence_;
   double initial_length_m_ = 0.0;  // everted length at t = 0 [m]
+  Eigen::Vector3d previous_tip_m_ = Eigen::Vector3d::Zero();  // tip position after the last step [m]
   // Stall detection: the grown length at the start of the current window.
   double window_start_s_ = 0.0;
   double window_start_length_m_ = 0.0;

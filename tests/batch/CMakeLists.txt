@@ -63,3 +63,9 @@ if(GNUPLOT)
                    bash ${PROJECT_SOURCE_DIR}/scripts/plot_sweep_heatmap.sh ${CMAKE_CURRENT_SOURCE_DIR}/heatmap_results.csv
                    nope robot.controller.k_p_v_per_radps teleop.keyframes.start.speed ${CMAKE_CURRENT_BINARY_DIR}/x.png)
 endif()
+
+# A sweep stopped by SIGTERM, then by SIGKILL, resumes to the results of an
+# uninterrupted one (docs/batch.md, "Resume"): about 12 runs of 8 s.
+add_test(NAME batch.sweep_kill_resume
+         COMMAND sh ${HERE}/sweep_kill_resume.sh ${VINESIM} ${HERE}/kill_sweep.yaml ${WORK}/kill)
+set_tests_properties(batch.sweep_kill_resume PROPERTIES TIMEOUT 300)

@@ -47,3 +47,74 @@ add_test(NAME cli.render_video_without_ffmpeg
                  ${CMAKE_CURRENT_BINARY_DIR}/frames/frame_00001.png
                  /usr/bin/env PATH=/nonexistent ${VINESIM} render ${PROJECT_SOURCE_DIR}/scenes/robosoft2018.yaml --fps 5 --duration 0.2
                  --size 64x36 --quiet --video ${CMAKE_CURRENT_BINARY_DIR}/v.mp4 --out ${CMAKE_CURRENT_BINARY_DIR}/frames)
+
+# Bad input the loaders refuse, each with its exact diagnostic and exit code 2
+# (docs/file-formats.md). An expected stderr line starting with '=' is exact.
+set(DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
+set(COURSE ${PROJECT_SOURCE_DIR}/scenes/robosoft2018.yaml)
+set(OUT ${CMAKE_CURRENT_BINARY_DIR}/bad)
+foreach(case nan_vertex inf_vertex scale_overflow degenerate empty)
+  set(mesh_scene ${DATA}/mesh_${case}.yaml)
+  set(mesh_line_nan_vertex "obstacle 'rock': mesh has a vertex that is not finite: (nan, 0, 0) in '${DATA}/nan_vertex.obj'")
+  set(mesh_line_inf_vertex "obstacle 'rock': mesh has a vertex that is not finite: (0, inf, 0) in '${DATA}/inf_vertex.obj'")
+  set(mesh_line_scale_overflow
+      "obstacle 'rock': mesh has a vertex that is not finite after scaling by 1e+308: (0, 10, 0) in '${DATA}/tetra.obj'")
+  set(mesh_line_degenerate "obstacle 'rock': mesh has no triangles: '${DATA}/degenerate_triangles.obj'")
+  # A file without faces is refused by assimp itself, in its words.
+  set(mesh_line_empty "obstacle 'rock': cannot read mesh: Validation failed: Mesh  contains no faces")
+  add_test(NAME cli.mesh_${case}_is_bad_input
+           COMMAND sh ${EXPECT} 2 "=${mesh_scene}:14:11: error: ${mesh_line_${case}}" ""
+                   ${VINESIM} run ${mesh_scene} --quiet --out ${OUT})
+endforeach()
+add_test(NAME cli.link_count_bound_is_bad_input
+         COMMAND sh ${EXPECT} 2 "=--set:1:37: error: robot discretisation: link_length 1e-06 m over length_max 7.5 m gives 7.5e+06 links, more than the limit of 2000 (link_length >= 0.00375 m for this body)" ""
+                 ${VINESIM} run ${PROJECT_SOURCE_DIR}/scenes/chavin_location3.yaml
+                 --set robot.discretisation.link_length_mm=0.001 --duration 1 --quiet --out ${OUT})
+add_test(NAME cli.link_count_bound_names_the_body_length
+         COMMAND sh ${EXPECT} 2 "=--set:1:25: error: robot discretisation: link_length 0.025 m over length_max 1000 m gives 40000 links, more than the limit of 2000 (link_length >= 0.5 m for this body)" ""
+                 ${VINESIM} run ${COURSE} --set robot.body.length_max_m=1000 --duration 1 --quiet --out ${OUT})
+foreach(d 0 -5 nan inf)
+  foreach(cmd run render)
+    add_test(NAME cli.${cmd}_duration_${d}_is_bad_input
+             COMMAND sh ${EXPECT} 2 "=--duration:1:1: error: duration must be a positive, finite number of seconds, got ${d}" ""
+                     ${VINESIM} ${cmd} ${COURSE} --duration ${d} --quiet --out ${OUT}/d.png)
+  endforeach()
+endforeach()
+add_test(NAME cli.obstacle_enclosing_the_base_is_bad_input
+         COMMAND sh ${EXPECT} 2 "=${DATA}/base_inside_obstacle.yaml:13:11: error: obstacle 'crate' overlaps the robot's start: the robot's first 0.1 m of body (radius 0.025 m) out of the base starts inside it" ""
+                 ${VINESIM} run ${DATA}/base_inside_obstacle.yaml --quiet --out ${OUT})
+add_test(NAME cli.obstacle_overlapping_the_base_is_bad_input
+         COMMAND sh ${EXPECT} 2 "=${DATA}/base_overlaps_obstacle.yaml:13:11: error: obstacle 'post' overlaps the robot's start: the robot's first 0.1 m of body (radius 0.025 m) out of the base comes within 0.010026 m of it; at least 0.0125 m needed" ""
+                 ${VINESIM} run ${DATA}/base_overlaps_obstacle.yaml --quiet --out ${OUT})
+# The same post 3 cm farther out only touches the tube: accepted.
+add_test(NAME cli.obstacle_beside_the_base_is_accepted
+         COMMAND sh ${EXPECT} 0 "" "" ${VINESIM} validate ${DATA}/base_touches_obstacle.yaml)
+add_test(NAME cli.base_in_the_ground_is_bad_input
+         COMMAND sh ${EXPECT} 2 "=${COURSE}:44:5: error: robot base: the robot's first 0.1 m of body (radius 0.025 m) out of the base starts below the ground (its axis 0.1 m under it; at least 0.0125 m above it needed)" ""
+                 ${VINESIM} run ${COURSE} --set robot.base.position_m.2=-0.1 --quiet --out ${OUT})
+add_test(NAME cli.teleop_keyframes_out_of_order_is_bad_input
+         COMMAND sh ${EXPECT} 2 "=${DATA}/teleop_out_of_order.yaml:7:5: error: keyframe 3: t_s 3 must be later than the previous keyframe's 5" ""
+                 ${VINESIM} run ${COURSE} --teleop ${DATA}/teleop_out_of_order.yaml --quiet --out ${OUT})
+
+# Exit code 3 (SPEC): a run that blows up (gravity 10^4 g: the tip leaves at
+# over 100 m/s within 3 ms; logged every step) and one whose base-station
+# integration fails (a motor of no inertia: CVODE's corrector stops
+# converging at t = 0.08 s) both keep their outputs up to the last finite
+# state and say why in summary.json.
+add_test(NAME cli.blow_up_exits_3_and_keeps_outputs
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/diverged_run.sh ${VINESIM} ${CMAKE_CURRENT_BINARY_DIR}/blow_up
+                 "the tip moved at" ${COURSE} --set gravity_mps2.2=-1e5 --set log_rate_hz=1000 --duration 1)
+add_test(NAME cli.cvode_failure_exits_3_and_keeps_outputs
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/diverged_run.sh ${VINESIM} ${CMAKE_CURRENT_BINARY_DIR}/cvode_failure
+                 "CVODE: CVode failed with CV_CONV_FAILURE" ${COURSE}
+                 --set robot.base_station.motor.inertia_kgm2=1e-300 --duration 1)
+
+# Kill safety (docs/outputs.md, "When a command is stopped"): SIGKILL at a
+# random time leaves whole files; SIGTERM and SIGINT mark them incomplete.
+add_test(NAME cli.run_kill_safety
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/kill_safety.sh ${VINESIM} run ${CMAKE_CURRENT_BINARY_DIR}/kill_run
+                 ${COURSE} --duration 100 --quiet)
+add_test(NAME cli.render_kill_safety
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/kill_safety.sh ${VINESIM} render ${CMAKE_CURRENT_BINARY_DIR}/kill_render
+                 ${COURSE} --fps 10 --duration 100 --size 64x36 --quiet)
+set_tests_properties(cli.run_kill_safety cli.render_kill_safety PROPERTIES TIMEOUT 120)

@@ -2,6 +2,7 @@ vinesim_add_test(test_scenes
   test_util.cpp
   shipped_files_test.cpp
   broken_files_test.cpp
+  fuzz_findings_test.cpp
   overrides_test.cpp
   teleop_test.cpp
   units_geometry_test.cpp

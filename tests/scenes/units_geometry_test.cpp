@@ -17,10 +17,11 @@ namespace {
 using test::formatAll;
 using test::TempDir;
 
+// The robot starts 1.5 m to the side of the obstacles the tests place at the origin.
 std::string scene(const std::string& obstacles) {
   return "kind: scene\nname: units\nduration_ms: 2500\nphysics_step_ms: 1\ncontrol_period_ms: 10\n"
          "ground: {height_mm: -5}\n"
-         "robot:\n  preset: competition\n  base: {position_cm: [10, 0, 4], yaw_deg: 90}\n"
+         "robot:\n  preset: competition\n  base: {position_cm: [10, -150, 4], yaw_deg: 90}\n"
          "  body: {pressure_max_kpa: 12.5}\n"
          "obstacles:\n" +
          obstacles;

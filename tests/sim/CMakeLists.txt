@@ -13,3 +13,5 @@ target_compile_definitions(test_render_decoupled PRIVATE VINESIM_SOURCE_DIR="${P
 vinesim_add_test(test_pass_window pass_window_test.cpp)
 target_link_libraries(test_pass_window PRIVATE vine_sim vine_scenes)
 target_compile_definitions(test_pass_window PRIVATE VINESIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+vinesim_add_test(test_bullet_shared_state bullet_shared_state_test.cpp)
+target_link_libraries(test_bullet_shared_state PRIVATE vine_sim vinesim::dep_bullet)
