@@ -46,6 +46,10 @@ IsolatedResult runIsolated(const std::function<std::string()>& work, double time
   }
   if (pid == 0) {
     ::close(fds[0]);
+    // A crash of the work kills the child by its signal, which the parent
+    // reports; the parent's own crash handlers (a fuzzer's) must not run
+    // here and report the parent as crashed.
+    for (const int sig : {SIGSEGV, SIGABRT, SIGBUS, SIGFPE, SIGILL}) ::signal(sig, SIG_DFL);
     // The work's own messages (assimp's assertion texts) are not the user's:
     // the caller reports what went wrong.
     if (const int null = ::open("/dev/null", O_WRONLY); null >= 0) ::dup2(null, STDERR_FILENO);

@@ -43,7 +43,7 @@ case "$mode" in
     build-tsan/bin/vinesim sweep tests/batch/tiny_sweep.yaml --out "$work/sweep" --jobs 2 --quiet || status=$?
     echo "sanitize: sweep --jobs 2 exit $status"
     code=0
-    build-tsan/bin/vinesim regress tests/batch/tsan_cases.yaml --jobs 2 --junit "$work/tsan_cases.junit.xml" \
+    build-tsan/bin/vinesim regress tests/regress/paper_gains.yaml --jobs 2 --junit "$work/paper_gains.junit.xml" \
       --quiet || code=$?
     echo "sanitize: regress --jobs 2 exit $code"
     [ "$code" -eq 0 ] || status=$code
