@@ -25,9 +25,10 @@ namespace vine::scenes {
 
 namespace {
 
-// The most nodes one file may expand to, aliases copied out: 100x the
-// biggest shipped file, far below what would exhaust memory.
-constexpr std::size_t kMaxNodes = 1000000;
+// The most nodes one file may expand to, aliases copied out: 300x the
+// biggest shipped file (the RoboSoft scene, about 300), far below what would
+// exhaust memory or time.
+constexpr std::size_t kMaxNodes = 100000;
 
 std::size_t countNodes(const Node& n) {
   std::size_t count = 1;

@@ -7,6 +7,7 @@
 #include "scenes/robot.h"
 #include "scenes/scene_loader.h"
 #include "scenes/validate.h"
+#include "scenes/yaml_document.h"
 #include "test_util.h"
 
 namespace vine::scenes {
@@ -196,6 +197,21 @@ TEST(BrokenFiles, ErrorsInsideAReferencedRobotFilePointIntoIt) {
   ASSERT_EQ(r.diagnostics.size(), 1u);
   EXPECT_EQ(formatDiagnostic(r.diagnostics[0]),
             robot + ":1:1: error: robot body: actuator_radius_m must be in (0, body_radius_m)");
+}
+
+// Nested aliases expand into copies; a file that would expand past 10^5
+// nodes is refused at once (ten levels of ten aliases: 10^10 nodes).
+TEST(BrokenFiles, AliasBombIsRefused) {
+  std::string text = "l0: &l0 [x, x, x, x, x, x, x, x, x, x]\n";
+  for (int level = 1; level < 10; ++level) {
+    const std::string prev = "*l" + std::to_string(level - 1);
+    text += "l" + std::to_string(level) + ": &l" + std::to_string(level) + " [" + prev;
+    for (int k = 1; k < 10; ++k) text += ", " + prev;
+    text += "]\n";
+  }
+  const LoadResult<Node> doc = parseYamlText("bomb.yaml", text);
+  EXPECT_EQ(test::formatAll(doc.diagnostics),
+            "bomb.yaml:1:1: error: file expands to more than 100000 YAML nodes (nested aliases?)\n");
 }
 
 }  // namespace

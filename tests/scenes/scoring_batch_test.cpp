@@ -156,5 +156,25 @@ TEST(SweepFiles, RandomRangesDrawFromTheStandardGenerator) {
   EXPECT_EQ(formatAll(loadSweepFile(bad).diagnostics), bad + ":4:50: error: sweep random: 'duration_s' needs lo < hi\n");
 }
 
+// A sweep is bounded before anything is expanded: 10 values on each of 7
+// axes would be 10^7 runs; and an integer range must stay where doubles
+// hold every integer (beyond 2^53 the draw could not be converted exactly,
+// beyond 2^63 not at all).
+TEST(SweepFiles, SizeAndIntegerRangesAreBounded) {
+  TempDir dir;
+  const std::string scene = sourcePath("scenes/robosoft2018.yaml");
+  std::string grid = "kind: sweep\nname: big\nbase: {scene: " + scene + "}\ngrid:\n";  // grid's first key: 5:3
+  for (int a = 0; a < 7; ++a) grid += "  axis" + std::to_string(a) + ": [0, 1, 2, 3, 4, 5, 6, 7, 8, 9]\n";
+  const std::string big = dir.write("big.yaml", grid);
+  EXPECT_EQ(formatAll(loadSweepFile(big).diagnostics),
+            big + ":5:3: error: sweep grid: its axes make 1e+07 runs, more than the limit of 1e+06\n");
+  const std::string wide = dir.write("wide.yaml",
+                                     "kind: sweep\nname: w\nbase: {scene: " + scene + "}\n"
+                                     "random: {count: 2, seed: 1, ranges: {obstacles.cylinders.rows: [1, 10000000000000000000]}}\n");
+  EXPECT_EQ(formatAll(loadSweepFile(wide).diagnostics),
+            wide + ":4:64: error: sweep random: 'obstacles.cylinders.rows' is an integer range; its ends must be "
+                   "within +-2^53\n");
+}
+
 }  // namespace
 }  // namespace vine::scenes

@@ -285,5 +285,14 @@ TEST(Robot, BaseStationSectionStaysConsistentWithBodyAndController) {
                    "motor counts x gear ratio (600)\n");
 }
 
+// A value whose unit conversion overflows double is an error at the value,
+// not an infinite pressure.
+TEST(Units, ConversionOverflowIsAnError) {
+  TempDir dir;
+  const std::string path = dir.write("r.yaml", "kind: robot\npreset: competition\nbody: {pressure_max_gpa: 1e300}\n");
+  EXPECT_EQ(formatAll(loadRobot(path).diagnostics),
+            path + ":3:26: error: robot body: 'pressure_max_gpa' is 1e+300, too large to convert to Pa\n");
+}
+
 }  // namespace
 }  // namespace vine::scenes
