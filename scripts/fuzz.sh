@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Runs the libFuzzer harnesses of tests/fuzz under AddressSanitizer +
-# UndefinedBehaviorSanitizer, one after the other (docs/design/fuzzing.md).
+# UndefinedBehaviorSanitizer, one after the other (docs/design/reliability.md, "Fuzzing").
 #   bash scripts/fuzz.sh [RUNS] [HARNESS...]
 # RUNS executions per harness (default 1000000); HARNESS among scene robot
 # teleop log cases sweep set mesh (default: all). Installs clang and

@@ -3,7 +3,7 @@
 #   bash scripts/sanitize.sh          AddressSanitizer + UndefinedBehaviorSanitizer, build-asan/,
 #                                     every test but those labelled long
 #   bash scripts/sanitize.sh thread   ThreadSanitizer, build-tsan/, the multi-threaded paths:
-#                                     sweep and regress with --jobs 2 (docs/design/thread-safety.md)
+#                                     sweep and regress with --jobs 2 (docs/design/reliability.md, "Threads")
 # Installs what is missing first (install-deps.sh). Prints the time each
 # stage took; the exit status is that of the tests.
 set -euo pipefail

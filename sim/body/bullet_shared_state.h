@@ -3,7 +3,7 @@
 // worlds stepped at once on different threads (sweep and regress --jobs N).
 //
 // Found by listing every write to the libraries' .data/.bss and to their
-// exported variables (docs/design/thread-safety.md); two are reached:
+// exported variables (docs/design/reliability.md, "Threads"); two are reached:
 //  * every btRigidBody constructor numbers the body with a global counter
 //    (btRigidBody.cpp, `uniqueId++`, a debug id): makeRigidBody constructs
 //    under one process-wide mutex;

@@ -1,4 +1,4 @@
-# Fuzz harnesses of the input parsers (docs/design/fuzzing.md): one
+# Fuzz harnesses of the input parsers (docs/design/reliability.md, "Fuzzing"): one
 # LLVMFuzzerTestOneInput per parser, NAME_fuzz.cpp, with its seed corpus
 # listed in seeds/NAME.txt (shipped files and tests/fuzz/corpus/NAME).
 #  * Always: the harness linked into smoke_driver.cpp (this compiler, no

@@ -1,4 +1,4 @@
-// What fuzzing found (tests/fuzz, docs/design/fuzzing.md): each input is
+// What fuzzing found (tests/fuzz, docs/design/reliability.md, "Fuzzing"): each input is
 // kept in the seed corpus, and its loader must answer it with the
 // diagnostic below instead of hanging or crashing.
 #include <gtest/gtest.h>
