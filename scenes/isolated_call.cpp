@@ -50,9 +50,11 @@ IsolatedResult runIsolated(const std::function<std::string()>& work, double time
     // reports; the parent's own crash handlers (a fuzzer's) must not run
     // here and report the parent as crashed.
     for (const int sig : {SIGSEGV, SIGABRT, SIGBUS, SIGFPE, SIGILL}) ::signal(sig, SIG_DFL);
-    // The work's own messages (assimp's assertion texts) are not the user's:
-    // the caller reports what went wrong.
-    if (const int null = ::open("/dev/null", O_WRONLY); null >= 0) ::dup2(null, STDERR_FILENO);
+    // Only this child's pipe stays open: a child holding the pipe of another
+    // thread's child (forked at the same time) would keep that pipe from
+    // ending until it exits itself.
+    ::close_range(3, static_cast<unsigned>(fds[1]) - 1, 0);
+    ::close_range(static_cast<unsigned>(fds[1]) + 1, ~0U, 0);
     int code = 0;
     try {
       if (!writeAll(fds[1], work())) code = kPipeFailed;
