@@ -2,6 +2,8 @@
 # Installs the Debian bookworm packages vinesim needs, only those missing.
 # Runs as root (or through sudo when it is available). Idempotent: a second
 # run with everything present does nothing and touches no network.
+#   install-deps.sh          what the build, the test suite and the main job need
+#   install-deps.sh --fuzz   also clang and libFuzzer, for scripts/fuzz.sh
 set -euo pipefail
 
 packages=(
@@ -21,6 +23,10 @@ packages=(
   python3-dev python3-pybind11 python3-numpy   # the Python module (python/, docs/python.md)
   python3-pytest python3-matplotlib python3-pil   # its test suite (PIL reads PNGs) and examples
 )
+
+if [ "${1:-}" = "--fuzz" ]; then
+  packages+=(clang libfuzzer-14-dev)   # the libFuzzer harnesses of tests/fuzz (scripts/fuzz.sh)
+fi
 
 missing=()
 for p in "${packages[@]}"; do

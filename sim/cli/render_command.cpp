@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -22,6 +23,7 @@
 #include "sim/render/video.h"
 #include "sim/run/render_adapter.h"
 #include "sim/run/scenario.h"
+#include "sim/run/summary.h"
 
 namespace vine::cli {
 namespace {
@@ -308,8 +310,9 @@ struct ReplayNeeds {
 
 // Replays the scene once, keeping the snapshots the views need, and stops
 // as soon as it has them all.
+// A SIGINT or SIGTERM ends it early with what it has, `interrupted` set.
 std::optional<sim::RenderRecord> replay(const scenes::Scene& scene, sim::Scenario& scenario, ReplayNeeds needs,
-                                        bool quiet) {
+                                        bool quiet, bool& interrupted) {
   const std::int64_t last_step = needs.steps.empty() ? 0 : *std::max_element(needs.steps.begin(), needs.steps.end());
   std::map<std::string, std::int64_t> longest_after;
   for (const auto& [name, offsets] : needs.after_pass) {
@@ -327,7 +330,13 @@ std::optional<sim::RenderRecord> replay(const scenes::Scene& scene, sim::Scenari
   const bool progress = !quiet && isatty(STDERR_FILENO) != 0;
   auto last = std::chrono::steady_clock::now();
   recorder.observe(scenario);
+  const InterruptFlag interrupt;
+  interrupted = false;
   while (scenario.status() == sim::RunStatus::Running) {
+    if (interrupt.raised()) {
+      interrupted = true;
+      break;
+    }
     if (scenario.step() == sim::RunStatus::Diverged) {
       fmt::print(stderr, "vinesim: error: the simulation diverged at t = {:.3f} s: {}\n", scenario.twin().time(),
                  scenario.divergence());
@@ -370,7 +379,8 @@ int renderScene(const RenderCommandOptions& o) {
   } catch (const std::invalid_argument& e) {
     return failUsage({"--size", e.what()});
   }
-  if (o.fps < 0.0 || o.fps > 240.0) return failUsage({"--fps", "frame rate must be in (0, 240]"});
+  if (!checkDurationOption(o.duration_s)) return kExitBadInput;
+  if (!(o.fps >= 0.0 && o.fps <= 240.0)) return failUsage({"--fps", "frame rate must be in (0, 240]"});
   if (!o.video.empty() && o.fps <= 0.0) return failUsage({"--video", "a video needs a frame rate: add --fps F"});
   if (o.every_s < 0.0) return failUsage({"--every", "the interval must be > 0 s"});
   if (o.columns < 0 || o.columns > 16) return failUsage({"--columns", "must be in 1..16 (0: automatic)"});
@@ -406,7 +416,7 @@ int renderScene(const RenderCommandOptions& o) {
   const bool automatic = o.panel && o.cameras.empty();
   if (automatic) views = automaticPanel(scene);
   std::vector<When> times = at;
-  const double span = o.duration_s > 0.0 ? o.duration_s : scene.duration_s;
+  const double span = o.duration_s.value_or(scene.duration_s);
   if (o.every_s > 0.0) {
     for (double t = 0.0; t <= span + 1e-9; t += o.every_s) times.push_back({When::Kind::Time, t, "", 0.0});
   }
@@ -479,6 +489,7 @@ int renderScene(const RenderCommandOptions& o) {
 
   Drawing d{scene, sim::renderSceneBase(scene), sim::cameraSpecs(scene), cutaway, lens};
   std::optional<sim::RenderRecord> record;
+  bool interrupted = false;
   if (!o.run_dir.empty()) {
     try {
       record = sim::readRenderRecord(std::filesystem::path(o.run_dir) / kStatesFile);
@@ -497,10 +508,10 @@ int renderScene(const RenderCommandOptions& o) {
     }
   } else {
     // The replay lasts to the last requested frame.
-    double duration = o.duration_s > 0.0 ? o.duration_s : scene.duration_s;
+    double duration = o.duration_s.value_or(scene.duration_s);
     const bool only_times =
         std::all_of(views.begin(), views.end(), [](const View& v) { return v.when.kind == When::Kind::Time; });
-    if (o.duration_s <= 0.0 && only_times && o.every_s <= 0.0 && o.fps <= 0.0) {
+    if (!o.duration_s && only_times && o.every_s <= 0.0 && o.fps <= 0.0) {
       duration = 0.0;
       for (const auto& v : views) duration = std::max(duration, v.when.t_s);
     }
@@ -522,10 +533,24 @@ int renderScene(const RenderCommandOptions& o) {
     } catch (const std::invalid_argument& e) {
       return failUsage({"--camera", e.what()});
     }
-    record = replay(scene, *scenario, std::move(needs), o.quiet);
+    record = replay(scene, *scenario, std::move(needs), o.quiet, interrupted);
     if (!record) return kExitFailed;
   }
+  if (interrupted) {
+    // Only the views the replay reached are drawn.
+    const std::int64_t reached = record->snapshots.empty() ? 0 : record->snapshots.back().step;
+    std::vector<View> reachable;
+    for (const auto& v : views) {
+      const bool later = v.when.kind == When::Kind::Time ? std::llround(v.when.t_s / h) > reached
+                                                          : v.when.kind == When::Kind::Obstacle
+                                                                ? record->passed(v.when.obstacle) == nullptr
+                                                                : false;
+      if (!later) reachable.push_back(v);
+    }
+    views = std::move(reachable);
+  }
 
+  const std::size_t views_planned = views.size();
   std::vector<Resolved> resolved;
   std::vector<View> kept;
   for (const auto& v : views) {
@@ -586,6 +611,8 @@ int renderScene(const RenderCommandOptions& o) {
       if (views.size() > 1) writer.emplace(render::kPngLevelFrames, 4);
       std::unique_ptr<render::VideoPipe> video;
       if (ffmpeg) video = std::make_unique<render::VideoPipe>(*ffmpeg, o.video, size->w, size->h, o.fps);
+      // Frames on disk, for render.json: file name and simulated time.
+      nlohmann::ordered_json frames = nlohmann::ordered_json::array();
       for (std::size_t i = 0; i < views.size(); ++i) {
         render::Image image = drawView(d, pool, views[i].camera, *resolved[i].snap, size->w, size->h, o.overlay);
         if (video) video->write(image);
@@ -599,9 +626,24 @@ int renderScene(const RenderCommandOptions& o) {
         } else {
           render::writePng(file, image, render::kPngLevelFigure);
         }
+        frames.push_back({{"file", file.filename().string()}, {"t_s", resolved[i].snap->time_s}});
       }
       if (writer) writer->finish();
       if (video) video->finish();
+      if (!single_file) {
+        const nlohmann::ordered_json j{{"scene", scene.name},
+                                       {"size_px", {size->w, size->h}},
+                                       {"frames_planned", views_planned},
+                                       {"frames_written", frames.size()},
+                                       {"sim_time_s", record->snapshots.empty() ? 0.0 : record->snapshots.back().time_s},
+                                       {"incomplete", interrupted},
+                                       {"frames", frames}};
+        sim::writeFileAtomically((out / "render.json").string(), j.dump(2) + "\n");
+      }
+    }
+    if (interrupted) {
+      fmt::print(stderr, "{}: interrupted at t = {:.3f} s: {} view(s) drawn\n", scene.name,
+                 record->snapshots.empty() ? 0.0 : record->snapshots.back().time_s, views.size());
     }
     if (!o.quiet) {
       const char* what = o.panel ? "panel figure" : (o.timelapse ? "time-lapse" : "frame(s)");

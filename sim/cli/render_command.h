@@ -16,6 +16,7 @@
 // cut-away (it sits inside the cap). Rendering reads the captured state only.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -36,7 +37,7 @@ struct RenderCommandOptions {
   std::string out;                  // --out PATH: a .png for one image, else a directory
   std::string video;                // --video FILE.mp4
   std::vector<std::string> sets;    // --set PATH=VALUE
-  double duration_s = 0.0;          // --duration (<= 0: the scene's, or the last --at)
+  std::optional<double> duration_s;  // --duration [s] (none: the scene's, or the last --at)
   std::string backend = "osmesa";   // --gl osmesa|egl
   std::string cutaway;              // --cutaway none|roof[:H]|translucent[:OPACITY]|section[:PX,PY,PZ,NX,NY,NZ]
   std::string lens;                 // --lens rectilinear|fisheye ("" = each camera's own)

@@ -17,10 +17,11 @@ namespace {
 using test::formatAll;
 using test::TempDir;
 
+// The robot starts 1.5 m to the side of the obstacles the tests place at the origin.
 std::string scene(const std::string& obstacles) {
   return "kind: scene\nname: units\nduration_ms: 2500\nphysics_step_ms: 1\ncontrol_period_ms: 10\n"
          "ground: {height_mm: -5}\n"
-         "robot:\n  preset: competition\n  base: {position_cm: [10, 0, 4], yaw_deg: 90}\n"
+         "robot:\n  preset: competition\n  base: {position_cm: [10, -150, 4], yaw_deg: 90}\n"
          "  body: {pressure_max_kpa: 12.5}\n"
          "obstacles:\n" +
          obstacles;
@@ -282,6 +283,15 @@ TEST(Robot, BaseStationSectionStaysConsistentWithBodyAndController) {
   EXPECT_EQ(formatAll(loadRobot(bad2).diagnostics),
             bad2 + ":2:13: error: robot controller: encoder_counts_per_rev (500) differs from the base station's "
                    "motor counts x gear ratio (600)\n");
+}
+
+// A value whose unit conversion overflows double is an error at the value,
+// not an infinite pressure.
+TEST(Units, ConversionOverflowIsAnError) {
+  TempDir dir;
+  const std::string path = dir.write("r.yaml", "kind: robot\npreset: competition\nbody: {pressure_max_gpa: 1e300}\n");
+  EXPECT_EQ(formatAll(loadRobot(path).diagnostics),
+            path + ":3:26: error: robot body: 'pressure_max_gpa' is 1e+300, too large to convert to Pa\n");
 }
 
 }  // namespace

@@ -22,3 +22,5 @@ target_compile_definitions(test_bench PRIVATE VINESIM_SOURCE_DIR="${PROJECT_SOUR
 vinesim_add_test(test_figures cutaway_test.cpp timelapse_test.cpp render_record_test.cpp)
 target_link_libraries(test_figures PRIVATE vine_sim vine_scenes vine_render)
 target_compile_definitions(test_figures PRIVATE VINESIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+vinesim_add_test(test_bullet_shared_state bullet_shared_state_test.cpp)
+target_link_libraries(test_bullet_shared_state PRIVATE vine_sim vinesim::dep_bullet)
