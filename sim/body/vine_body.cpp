@@ -141,7 +141,7 @@ void VineBody::finish(double h_s) {
   ++steps_;
 }
 
-bool VineBody::loadsExceedHold(int i) const {
+bool VineBody::loadsExceedHold(int i, double hold_force_n, const Eigen::Vector3d& normal) const {
   const int n = chain_.links();
   const auto frozenPiece = [&](int piece) { return piece < 0 || chain_.frozen(piece); };  // -1: the fixed base
   const BodyKinematics k = chain_.kinematics(i);
@@ -168,11 +168,9 @@ bool VineBody::loadsExceedHold(int i) const {
     moment += -sign * load.torque_nm + (centre + (piece_is_b ? -half : half) - centre).cross(f);
   }
   if (!boundary) return false;
-  const std::size_t p = static_cast<std::size_t>(i);
-  const Eigen::Vector3d& normal = hold_normal_[p];
   const Eigen::Vector3d tangential = force - force.dot(normal) * normal;
-  return tangential.norm() > hold_force_n_[p] ||
-         std::abs(moment.dot(normal)) > 0.25 * hold_force_n_[p] * link_length_m_;
+  return tangential.norm() > hold_force_n ||
+         std::abs(moment.dot(normal)) > 0.25 * hold_force_n * link_length_m_;
 }
 
 void VineBody::updateFreezing(double h_s) {
@@ -187,7 +185,8 @@ void VineBody::updateFreezing(double h_s) {
   for (int i = 0; i < n; ++i) {
     if (!chain_.frozen(i)) continue;
     double& overloaded = rest_time_s_[static_cast<std::size_t>(i)];
-    overloaded = loadsExceedHold(i) ? overloaded + h_s : 0.0;
+    const std::size_t p = static_cast<std::size_t>(i);
+    overloaded = loadsExceedHold(i, hold_force_n_[p], hold_normal_[p]) ? overloaded + h_s : 0.0;
     bool w = contacts_[static_cast<std::size_t>(i)].dynamic_contact || overloaded >= freeze_.overload_time_s;
     for (int nb : {i - 1, i + 1}) {
       if (nb >= 0 && nb <= n && !chain_.frozen(nb) && speed(nb) > freeze_.wake_speed_mps) w = true;
@@ -208,7 +207,11 @@ void VineBody::updateFreezing(double h_s) {
     const bool still = vec(k.linear_velocity_mps).norm() < freeze_.rest_speed_mps &&
                        vec(k.angular_velocity_radps).norm() < freeze_.rest_angular_speed_radps;
     const PieceContact& c = contacts_[p];
-    rest = (far && still && c.static_contact && c.hold_force_n > 0.0) ? rest + h_s : 0.0;
+    // Sticking, not sliding: its friction would hold the loads on it with a margin (a piece that slides carries
+    // about mu N, and would wake as soon as it froze).
+    const bool sticks = far && still && c.static_contact && c.hold_force_n > 0.0 &&
+                        !loadsExceedHold(i, freeze_.stick_margin * c.hold_force_n, c.normal);
+    rest = sticks ? rest + h_s : 0.0;
     if (rest >= freeze_.rest_time_s) {
       hold_force_n_[p] = c.hold_force_n;
       hold_normal_[p] = c.normal;
