@@ -141,7 +141,7 @@ void VineBody::finish(double h_s) {
   ++steps_;
 }
 
-bool VineBody::loadsExceedHold(int i, double hold_force_n, const Eigen::Vector3d& normal) const {
+bool VineBody::loadsExceedHold(int i, const Hold& hold, const Eigen::Vector3d& normal) const {
   const int n = chain_.links();
   const auto frozenPiece = [&](int piece) { return piece < 0 || chain_.frozen(piece); };  // -1: the fixed base
   const BodyKinematics k = chain_.kinematics(i);
@@ -154,14 +154,14 @@ bool VineBody::loadsExceedHold(int i, double hold_force_n, const Eigen::Vector3d
   bool boundary = false;
   // Joint i (piece i is its B, at its proximal end) and joint i + 1 (piece i is its A, at its distal end). The law's
   // torque acts +on B and -on A; a joint's carried load (JointLoad) is on A, its reaction on B. A joint between two
-  // static pieces carries no rows, so only its law is counted: what the real joint would carry at that angle.
+  // static pieces is inside the frozen stretch: its law is internal to the stretch and cancels.
   for (int j : {i, i + 1}) {
     if (j > n) continue;
     const bool piece_is_b = j == i;
     const double sign = piece_is_b ? 1.0 : -1.0;
-    moment += sign * chain_.jointBasis(j) * netJointMoment(chain_.jointRotation(j), inputs_);
     if (frozenPiece(j - 1) && frozenPiece(j)) continue;
     boundary = true;
+    moment += sign * chain_.jointBasis(j) * netJointMoment(chain_.jointRotation(j), inputs_);
     const JointLoad load = chain_.jointLoad(j);
     const Eigen::Vector3d f = -sign * load.force_n;
     force += f;
@@ -169,8 +169,11 @@ bool VineBody::loadsExceedHold(int i, double hold_force_n, const Eigen::Vector3d
   }
   if (!boundary) return false;
   const Eigen::Vector3d tangential = force - force.dot(normal) * normal;
-  return tangential.norm() > hold_force_n ||
-         std::abs(moment.dot(normal)) > 0.25 * hold_force_n * link_length_m_;
+  const Eigen::Vector3d axis = (half - half.dot(normal) * normal).normalized();
+  const double axial = std::abs(tangential.dot(axis));
+  const double lateral = (tangential - tangential.dot(axis) * axis).norm();
+  return axial > hold.axial_n || lateral > hold.lateral_n ||
+         std::abs(moment.dot(normal)) > 0.25 * hold.lateral_n * link_length_m_;
 }
 
 void VineBody::updateFreezing(double h_s) {
@@ -181,12 +184,32 @@ void VineBody::updateFreezing(double h_s) {
   // A frozen piece's timer counts how long its loads have exceeded its hold: a joint that has just been enabled
   // (its neighbour woke) starts its rows cold, and its first solve is a transient, not a load (waking on it woke
   // the next piece, and so on down the whole stretch: measured).
+  // Axially the tube is stiff (its wall is in tension), so an axial load at a frozen stretch's boundary is shared by
+  // the friction of the whole stretch (mu N summed over its contiguous frozen pieces); laterally it bends, so a
+  // lateral load and a moment are held near the boundary, by the boundary piece's own friction. Per piece in every
+  // direction would not do: the axial joint loads of a rigid chain lying on a frictional floor are statically
+  // indeterminate, and the solver's split between the joint rows and each link's friction says nothing about what
+  // the body can carry (measured: a straight 3 m body at rest, unactuated, had the net joint force on its lying
+  // links at 1.0-1.2 x mu N, and 5 of its 60 freezable links stayed frozen; with the stretch's hold axially, 60).
+  std::vector<double> stretch_hold(static_cast<std::size_t>(n) + 1, 0.0);
+  for (int a = 0; a < n;) {
+    if (!chain_.frozen(a)) {
+      ++a;
+      continue;
+    }
+    int b = a;
+    double hold = 0.0;
+    while (b < n && chain_.frozen(b)) hold += hold_force_n_[static_cast<std::size_t>(b++)];
+    for (int k = a; k < b; ++k) stretch_hold[static_cast<std::size_t>(k)] = hold;
+    a = b;
+  }
   std::vector<int> wake;
   for (int i = 0; i < n; ++i) {
     if (!chain_.frozen(i)) continue;
     double& overloaded = rest_time_s_[static_cast<std::size_t>(i)];
     const std::size_t p = static_cast<std::size_t>(i);
-    overloaded = loadsExceedHold(i, hold_force_n_[p], hold_normal_[p]) ? overloaded + h_s : 0.0;
+    const bool over = loadsExceedHold(i, Hold{stretch_hold[p], hold_force_n_[p]}, hold_normal_[p]);
+    overloaded = over ? overloaded + h_s : 0.0;
     bool w = contacts_[static_cast<std::size_t>(i)].dynamic_contact || overloaded >= freeze_.overload_time_s;
     for (int nb : {i - 1, i + 1}) {
       if (nb >= 0 && nb <= n && !chain_.frozen(nb) && speed(nb) > freeze_.wake_speed_mps) w = true;
@@ -207,11 +230,7 @@ void VineBody::updateFreezing(double h_s) {
     const bool still = vec(k.linear_velocity_mps).norm() < freeze_.rest_speed_mps &&
                        vec(k.angular_velocity_radps).norm() < freeze_.rest_angular_speed_radps;
     const PieceContact& c = contacts_[p];
-    // Sticking, not sliding: its friction would hold the loads on it with a margin (a piece that slides carries
-    // about mu N, and would wake as soon as it froze).
-    const bool sticks = far && still && c.static_contact && c.hold_force_n > 0.0 &&
-                        !loadsExceedHold(i, freeze_.stick_margin * c.hold_force_n, c.normal);
-    rest = sticks ? rest + h_s : 0.0;
+    rest = (far && still && c.static_contact && c.hold_force_n > 0.0) ? rest + h_s : 0.0;
     if (rest >= freeze_.rest_time_s) {
       hold_force_n_[p] = c.hold_force_n;
       hold_normal_[p] = c.normal;

@@ -38,27 +38,24 @@ struct BodyInputs {
   double tail_tension_n = 0.0;
 };
 
-// Freezing: a link far from the tip that sticks to static geometry is made static and its joints to frozen
-// neighbours leave the solver, so the step cost follows the active distal length. Sticking is judged by loads, as
-// friction decides it: the loads on the piece stay below stick_margin x mu N for rest_time_s, while it moves at most
-// at the solver's creep (mm/s: the friction rows of a long chain are not solved exactly). What keeps the real
-// proximal body still is friction, so a frozen piece wakes when the loads reaching it could not be held by what held
-// it when it froze (PieceState::hold_force_n, mu N): at a frozen piece next to an active one, the force its active
-// neighbours' joints put on it (tangential to its contact normal) above mu N, or the moment left unbalanced by the
-// body's law at its two joints plus those joint loads (about the contact normal) above the friction couple
-// mu N l / 4, for longer than overload_time_s. A change of the pressures changes the law at every joint alike, so by itself it wakes nothing. A
-// piece also wakes when a dynamic body touches it, or when an active neighbour moves (a load that moves the
-// boundary first).
-// Limitation: a frozen stretch is rigid behind its boundary piece, so a load that the boundary piece's friction
-// holds but the real body would pass on elastically (its joints bend by load / stiffness) stays at the boundary.
+// Freezing: a link far from the tip that rests in contact with static geometry is made static and its joints to frozen
+// neighbours leave the solver, so the step cost follows the active distal length. What keeps the real proximal body
+// still is friction, so a frozen stretch wakes when the loads reaching it could not be held by what held it when it
+// froze: at a frozen piece next to an active one, the force its active neighbour's joint puts on it (tangential to
+// its contact normal) above mu N - along the body the stretch's mu N summed over its contiguous frozen pieces (the
+// tube is axially stiff), across it the piece's own -, or the moment of that joint's law and load about the
+// contact normal above the piece's friction couple mu N l / 4, for longer than overload_time_s. A change of the pressures changes the law at every joint
+// alike, so by itself it wakes nothing. A piece also wakes when a dynamic body touches it, or when an active
+// neighbour moves (a load that moves the boundary first).
+// Limitation: a frozen stretch is rigid behind its boundary piece, so a load that the stretch's friction holds but
+// the real body would pass on elastically (its joints bend by load / stiffness) stays at the boundary.
 struct FreezeSettings {
   bool enabled = true;                    // validated by BodySim.FreezingKeepsTipTrajectory
   double min_distance_from_tip_m = 1.5;   // never freeze within this grown length of the tip (> steerable ~1 m)
-  double rest_speed_mps = 5e-3;           // "at rest": centre speed below this ...
-  double rest_angular_speed_radps = 0.2;  // ... and angular speed below this ...
+  double rest_speed_mps = 1e-3;           // "at rest": centre speed below this ...
+  double rest_angular_speed_radps = 2e-2;  // ... and angular speed below this ...
   double rest_time_s = 0.2;               // ... for this long, while touching static geometry
-  double stick_margin = 0.8;              // ... and its loads below this x its friction's hold (mu N)
-  double wake_speed_mps = 1e-2;           // an active neighbour moving faster than this wakes a frozen link
+  double wake_speed_mps = 1e-3;           // an active neighbour moving faster than this wakes a frozen link
   double overload_time_s = 5e-3;          // loads above the hold for this long wake a frozen link
 };
 
@@ -93,7 +90,11 @@ class VineBody {
   Eigen::Vector3d netJointMoment(const Eigen::Vector3d& rotation, const BodyInputs& in) const;
   void updateFreezing(double h_s);
   // Whether the loads on frozen piece i, from its active neighbours and the law at its joints, exceed what held it.
-  bool loadsExceedHold(int piece, double hold_force_n, const Eigen::Vector3d& normal) const;
+  struct Hold {
+    double axial_n = 0.0;    // friction that holds a load along the body [N]
+    double lateral_n = 0.0;  // friction that holds a load across it [N]; its couple is this x l / 4
+  };
+  bool loadsExceedHold(int piece, const Hold& hold, const Eigen::Vector3d& normal) const;
 
   ChainBackend& chain_;
   model::RobotDescription robot_;
