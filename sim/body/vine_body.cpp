@@ -169,7 +169,9 @@ bool VineBody::loadsExceedHold(int i, const Hold& hold, const Eigen::Vector3d& n
   }
   if (!boundary) return false;
   const Eigen::Vector3d tangential = force - force.dot(normal) * normal;
-  const Eigen::Vector3d axis = (half - half.dot(normal) * normal).normalized();
+  // A piece standing on its end (its axis along the normal) has no axial direction in the contact plane.
+  const Eigen::Vector3d in_plane = half - half.dot(normal) * normal;
+  const Eigen::Vector3d axis = in_plane.norm() > 1e-9 ? Eigen::Vector3d(in_plane.normalized()) : Eigen::Vector3d::Zero();
   const double axial = std::abs(tangential.dot(axis));
   const double lateral = (tangential - tangential.dot(axis) * axis).norm();
   return axial > hold.axial_n || lateral > hold.lateral_n ||
@@ -191,7 +193,8 @@ void VineBody::updateFreezing(double h_s) {
   // indeterminate, and the solver's split between the joint rows and each link's friction says nothing about what
   // the body can carry (measured: a straight 3 m body at rest, unactuated, had the net joint force on its lying
   // links at 1.0-1.2 x mu N, and 5 of its 60 freezable links stayed frozen; with the stretch's hold axially, 60).
-  std::vector<double> stretch_hold(static_cast<std::size_t>(n) + 1, 0.0);
+  std::vector<double>& stretch_hold = stretch_hold_n_;
+  stretch_hold.assign(static_cast<std::size_t>(n) + 1, 0.0);
   for (int a = 0; a < n;) {
     if (!chain_.frozen(a)) {
       ++a;

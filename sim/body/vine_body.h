@@ -112,6 +112,7 @@ class VineBody {
   std::vector<double> hold_force_n_;          // per piece: mu N when it froze [N]
   std::vector<Eigen::Vector3d> hold_normal_;  // per piece: contact normal when it froze (unit, world)
   std::vector<PieceContact> contacts_;        // scratch: this step's contacts
+  std::vector<double> stretch_hold_n_;        // scratch: per piece, mu N of its contiguous frozen stretch [N]
 };
 
 }  // namespace vine::sim

@@ -78,7 +78,7 @@ add_test(NAME scenario.chavin_l2_retraction_buckles
                  -- --teleop ${CHAVIN_SCENES}/teleop/chavin_location2_retract.yaml)
 set_tests_properties(scenario.chavin_l1_past_blockage scenario.chavin_l2_passes_turn
                      scenario.chavin_l3_rises_in_shaft scenario.chavin_l2_retraction_buckles
-                     PROPERTIES TIMEOUT 600 LABELS long)
+                     PROPERTIES TIMEOUT 600 LABELS long COST 300)
 
 # The RoboSoft 2018 course with the shipped operator (paper, "Soft Robot
 # Navigation Competition"): all four obstacles passed, the goal (9.5 m) reached
@@ -90,4 +90,6 @@ add_test(NAME scenario.robosoft_course_shipped_script
                  "goal_reached >= 1" "sim_time_s < 180" "passed:sand_pit >= 1" "passed:aperture >= 1"
                  "passed:stairs >= 1" "passed:cylinders >= 1" "knocked_over:cylinders <= 0"
                  "displaced:cylinders >= 1")
-set_tests_properties(scenario.robosoft_course_shipped_script PROPERTIES TIMEOUT 900 LABELS long)
+# COST: ctest starts the longest tests first in a parallel run (a fresh build has no timing history), so that
+# they overlap with the short ones.
+set_tests_properties(scenario.robosoft_course_shipped_script PROPERTIES TIMEOUT 900 LABELS long COST 1000)
