@@ -72,14 +72,28 @@ double PouchMotor::maxContraction(double p_a_pa) const {
   return a < kHalfPi - 1.0 ? 1.0 - 1.0 / (kHalfPi - a) : 0.0;
 }
 
-double PouchMotor::halfAngle(double p_a_pa, double eps) const {
-  const double a = filmCompliance(p_a_pa);
-  if (!(a < kHalfPi - 1.0)) return kHalfPi;  // a film this soft balloons: the pouch cannot shorten at all
+PouchMotor::Inflation PouchMotor::inflation(double p_a_pa) const {
+  Inflation in;
+  in.pressure_pa = p_a_pa;
+  in.compliance_rad = filmCompliance(p_a_pa);
+  in.max_contraction = maxContraction(p_a_pa);
+  const double a = in.compliance_rad;
+  if (!(a < kHalfPi - 1.0)) {
+    in.flat_half_angle_rad = kHalfPi;  // a film this soft balloons: the pouch cannot shorten at all
+    return in;
+  }
   // theta_0: theta - sin(theta) = a (increasing), ~ (6 a)^(1/3).
   const auto flat = [&](double t) { return std::pair{t - std::sin(t) - a, 1.0 - std::cos(t)}; };
-  const double theta0 = a > 0.0 ? increasingRoot(flat, 0.0, kHalfPi, std::cbrt(6.0 * a)) : 0.0;
+  in.flat_half_angle_rad = a > 0.0 ? increasingRoot(flat, 0.0, kHalfPi, std::cbrt(6.0 * a)) : 0.0;
+  return in;
+}
+
+double PouchMotor::halfAngle(const Inflation& in, double eps) const {
+  const double a = in.compliance_rad;
+  const double theta0 = in.flat_half_angle_rad;
+  if (theta0 >= kHalfPi) return kHalfPi;
   if (eps <= 0.0) return theta0;
-  if (eps >= maxContraction(p_a_pa)) return kHalfPi;
+  if (eps >= in.max_contraction) return kHalfPi;
   // eps(theta) = 1 - sin(theta) / (theta - a), increasing on [theta_0, pi/2]; the film makes the angle for a given
   // contraction larger than the ideal one, which therefore starts Newton from below.
   const auto f = [&](double t) {
@@ -89,11 +103,17 @@ double PouchMotor::halfAngle(double p_a_pa, double eps) const {
   return increasingRoot(f, theta0, kHalfPi, std::max(theta0, idealHalfAngle(eps)));
 }
 
-double PouchMotor::force(double p_a_pa, double eps) const {
-  if (p_a_pa <= 0.0) return 0.0;
-  const double t = halfAngle(p_a_pa, std::max(0.0, eps));
+double PouchMotor::halfAngle(double p_a_pa, double eps) const { return halfAngle(inflation(p_a_pa), eps); }
+
+double PouchMotor::force(const Inflation& in, double eps) const {
+  if (in.pressure_pa <= 0.0) return 0.0;
+  const double t = halfAngle(in, std::max(0.0, eps));
   if (t >= kHalfPi) return 0.0;
-  return p_a_pa * width_m_ * length_m_ * std::cos(t) / (t - filmCompliance(p_a_pa));
+  return in.pressure_pa * width_m_ * length_m_ * std::cos(t) / (t - in.compliance_rad);
+}
+
+double PouchMotor::force(double p_a_pa, double eps) const {
+  return p_a_pa <= 0.0 ? 0.0 : force(inflation(p_a_pa), eps);
 }
 
 double PouchMotor::blockedForce(double p_a_pa) const { return force(p_a_pa, 0.0); }
@@ -144,10 +164,14 @@ SectionLoad SteeringActuators::section(const Eigen::Vector2d& kappa_vec, const s
                                        double p_body_pa, double tail_tension_n) const {
   const double n0 = wallPretension(p_body_pa, tail_tension_n);
   std::array<double, 3> bend{};
-  for (int i = 0; i < 3; ++i) bend[static_cast<std::size_t>(i)] = bendContraction(i, kappa_vec);
+  std::array<PouchMotor::Inflation, 3> inflated{};
+  for (int i = 0; i < 3; ++i) {
+    bend[static_cast<std::size_t>(i)] = bendContraction(i, kappa_vec);
+    inflated[static_cast<std::size_t>(i)] = pouch_.inflation(p_act_pa[static_cast<std::size_t>(i)]);
+  }
   const auto pull = [&](double eps_ax) {
     double f = 0.0;
-    for (std::size_t i = 0; i < 3; ++i) f += pouch_.force(p_act_pa[i], bend[i] + eps_ax);
+    for (std::size_t i = 0; i < 3; ++i) f += pouch_.force(inflated[i], bend[i] + eps_ax);
     return f;
   };
   double eps_ax = 0.0;
@@ -155,7 +179,7 @@ SectionLoad SteeringActuators::section(const Eigen::Vector2d& kappa_vec, const s
     // g(e) = pull(e) - N_0 decreases from > 0 to -N_0 <= 0 at e_hi, where every pouch is at its maximum contraction.
     double lo = 0.0;
     double hi = 0.0;
-    for (std::size_t i = 0; i < 3; ++i) hi = std::max(hi, pouch_.maxContraction(p_act_pa[i]) - bend[i]);
+    for (std::size_t i = 0; i < 3; ++i) hi = std::max(hi, inflated[i].max_contraction - bend[i]);
     double g_lo = pull(lo) - n0;
     double g_hi = -n0;
     const double tolerance = 1e-10 * (n0 + 1.0);
@@ -185,7 +209,7 @@ SectionLoad SteeringActuators::section(const Eigen::Vector2d& kappa_vec, const s
   SectionLoad s;
   s.axial_contraction = eps_ax;
   for (std::size_t i = 0; i < 3; ++i) {
-    const double f = pouch_.force(p_act_pa[i], bend[i] + eps_ax);
+    const double f = pouch_.force(inflated[i], bend[i] + eps_ax);
     s.actuator_moment_nm += (radius_m_ + actuator_radius_m_) * f * directions_[i];
     s.actuator_tension_n += f;
   }

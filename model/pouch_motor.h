@@ -25,7 +25,19 @@ namespace vine::model {
 // For a -> 0 (an inextensible film) this is Niiyama's ideal law eps = 1 - sin(theta)/theta, F = p w L0 cos/theta.
 class PouchMotor {
  public:
+  // What the law needs of one gauge pressure, solved once and reused for every contraction at that pressure.
+  struct Inflation {
+    double pressure_pa = 0.0;          // gauge p_a
+    double compliance_rad = 0.0;       // a = p L0 / (2 E t)
+    double flat_half_angle_rad = 0.0;  // theta_0: sin(theta_0) = theta_0 - a (pi/2: a film this soft balloons)
+    double max_contraction = 0.0;      // eps at theta = pi/2 [-]
+  };
+
   PouchMotor(double width_m, double length_m, double film_thickness_m, double film_modulus_pa);
+
+  Inflation inflation(double p_a_pa) const;
+  double halfAngle(const Inflation& in, double eps) const;
+  double force(const Inflation& in, double eps) const;
 
   static double idealContraction(double theta_rad);       // 1 - sin(theta)/theta, theta in [0, pi/2]
   static double idealHalfAngle(double eps);                // inverse of idealContraction on [0, 1 - 2/pi]

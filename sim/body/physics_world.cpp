@@ -29,7 +29,7 @@ void PhysicsWorld::createWorld() {
   info.m_numIterations = settings_.solver_iterations;
   info.m_erp = settings_.contact_erp;
   info.m_splitImpulse = 1;
-  info.m_solverMode |= SOLVER_USE_2_FRICTION_DIRECTIONS;  // static friction in every direction (warm_start_solver.h)
+  info.m_solverMode |= SOLVER_USE_2_FRICTION_DIRECTIONS;  // static friction in every direction (docs/design/solver.md)
   if (filter_ != nullptr) broadphase_->getOverlappingPairCache()->setOverlapFilterCallback(filter_);
   solver_->setContactModifier(modifier_);
   for (EnvironmentObject& e : environment_) {

@@ -11,7 +11,7 @@
 //    WarmStartSolver, which solves all joint rows of the chain exactly as one block-tridiagonal system in O(N)
 //    inside every solver iteration: the multibody's exact joints without its dense contact rows. Measured: with
 //    PGS joint rows the body diverged at h >= 4 ms; with the block solve it is stable and converged at 10 ms
-//    (warm_start_solver.h), so a multibody window was not needed for the larger step.
+//    (docs/design/solver.md), so a multibody window was not needed for the larger step.
 // Shapes: capsules of radius R and cylinder length l (ends overlap neighbours; pairs of pieces closer than
 // collision_skip along the chain are filtered out, farther ones may self-collide). The tip body is a capsule of
 // the same size whose distal end is the tip; its proximal part telescopes inside the last link. With a rigid tip

@@ -1,60 +1,10 @@
 // WarmStartSolver: Bullet's sequential-impulse (PGS) solver in which the VineJoint rows of the chain are solved
-// exactly, as one block, inside every iteration, and warm-started from the last step.
-//
-// Why a direct solve of the joint rows (measured with a scratch driver on the competition robot, l = 2.5 cm,
-// 30 iterations): PGS propagates a load about one joint per iteration, and the joints of this chain are very stiff
-// for its very light links (1.1 g; bending stiffness 20 N m/rad per joint: a natural period of 0.9 ms), so the
-// joint rows were far from converged and the unconverged remainder acted as an explicit force. A 0.5 m cantilever
-// under gravity sagged 0.019 m at h = 2 ms against 0.0077 m at 1 ms and grew 0.27 m by itself at 4 ms (the
-// sliding joint gave way); with 200 PGS iterations h = 2 ms gave the 1 ms result (0.0078 m). So the large-step
-// divergence was non-convergence of the solver, not the joint law or its implicit linearisation.
-// The joint rows of a chain form a block-tridiagonal system (joint k shares a body only with joints k-1 and k+1),
-// which a block LDL^T factorisation solves in O(N) (Baraff 1996, "Linear-time dynamics using Lagrange
-// multipliers"). Here:
-//  * setup: the rows of every VineJoint (a fixed joint's three linear rows, the sliding joint's two normal rows
-//    and its growth motor, all angular rows) are taken out of PGS, ordered along the chain (by the piece index of
-//    body B), and the block-tridiagonal matrix J M^-1 J^T + C (C: each row's compliance, cfm / jacDiagABInv in Bullet's
-//    scaling) is factorised once per step;
-//  * the growth motor's row (bounded: thrust and hold) is in the block too, clamped exactly: if the unbounded
-//    solution takes its impulse out of bounds, it is held at the bound and the others are re-solved, which for a
-//    single bounded row of a convex problem is the exact solution (one extra solve per step gives K^-1 e_motor);
-//  * every iteration: the residual of those rows, given the velocities reached so far (i.e. the contact
-//    impulses found so far), is removed exactly by one block solve, then Bullet's PGS sweeps the remaining rows
-//    (contacts, friction). This is block Gauss-Seidel with the whole chain as one block; contacts act over a few
-//    links only (a beam on an elastic foundation), so few iterations suffice.
-//  * a joint onto a static (frozen) piece B stays with PGS: it closes a loop (its segment is already anchored at
-//    its proximal end) and a straight segment held at both ends is axially over-constrained, which makes the
-//    block singular (measured: a single woken link between two frozen ones gave a failed factorisation).
-// The fixed point of every row (J v + cfm lambda = rhs, bounds) is the one PGS converges to: only convergence
-// changes. Stable and converged at h = 10 ms: the 0.5 m cantilever sags 0.00779 m at 10 ms and 0.00773 m at 1 ms.
-// Tip contacts: a tip stalled against a wall is a rigid loop base - chain - motor - contact - wall. Left to PGS, the
-// tip's contact rows see only the tip body's mass, so block Gauss-Seidel traded only (tip mass x growth speed) of
-// impulse between the motor and the wall per iteration (measured: at 10 ms and 15 iterations the buckling test's
-// stalled tip pushed 0.28 N of 6.7 N; at 1 ms and 30 iterations a tip against a 4 cm aperture built 9 of the
-// 13 N it needs). So the normal rows of the tip's contacts with static geometry are solved as one small coupled
-// problem after every chain solve: their Delassus matrix D = G (M^-1 - M^-1 J^T K^-1 J M^-1) G^T is the tip's
-// mobility with the whole chain responding through its (exact) joint rows, built once per step from one block
-// solve per contact row; each iteration solves the small LCP (D + C) dl = residual, l >= 0, by projected
-// Gauss-Seidel on the dense m x m matrix, and applies the contact impulses together with the chain's response
-// (so the joints stay satisfied and Bullet's PGS finds those rows converged). The growth motor is bounded: while
-// it sits at a bound it does not respond, so a second D with the motor row held (K^-1 minus its rank-one part,
-// from K^-1 e_motor) is used then. Contacts of the tip with dynamic bodies, and all friction rows, stay with PGS.
-// An earlier attempt that only scaled each tip contact's PGS step by its coupled diagonal overshot with contacts on
-// all sides (an aperture): the coupling between the contacts is what the dense D adds.
-// Measured (aperture sweep, competition body, 14 kPa, 30 iterations): at 1 and 2 ms a 4 cm hole passes and a
-// 3 cm hole stalls the tip with the full 27.5 N thrust (before: 9.5 N and 3.7 N, and 4 cm stalled). Limitation: at
-// 5-10 ms the first impact throws the tip back and a 3 cm hole lets it through, so large steps are still not valid
-// for a tip against walls; the scenes step at 1 ms (RoboSoft: its pushed cylinders need it) or 2 ms (Chavin).
-// Friction cones: Bullet solves each contact's two friction rows (PhysicsWorld asks for two directions; with one,
-// a body at rest has friction along one arbitrary direction only and creeps sideways under a steady load, by an
-// amount that grows with the step) as a box, each row bounded by mu N, which holds up to sqrt(2) mu N
-// diagonally. After every iteration the pair is projected onto the Coulomb cone |f| <= mu N (a scaling of both
-// rows, applied to the bodies as impulses), so the floor holds a load up to mu N in every direction.
-// Warm start: Bullet 3.24 restarts every joint row from zero each step (convertJoint sets m_appliedImpulse = 0).
-// Each VineJoint keeps the force / torque its rows carried in the last step (vine_joint.h) and every row starts
-// from that value (projected onto the row's current axis, clamped to its bounds), scaled by Bullet's contact
-// warm-starting factor m_warmstartingFactor (0.85). The block rows' first exact solve removes any error of that
-// start; it matters for the motor row, and it keeps the contacts' starting point consistent with the joint loads.
+// exactly, as one block-tridiagonal system (block LDL^T, O(N)), inside every iteration, warm-started from the last
+// step. The normal rows of the tip's contacts with static geometry and with dynamic bodies form one small LCP
+// solved with the whole chain responding; friction rows stay with PGS and are projected onto the Coulomb cone
+// after every iteration. The fixed point of every row is the one PGS converges to: only convergence changes.
+// Why, and the measurements: docs/design/solver.md.
+// Units: Bullet's solver units (impulses [N s], velocities [m/s], [rad/s]).
 // Only constraints tagged VineJoint::kUserConstraintType are touched; everything else is Bullet's own solver.
 // Ownership: none beyond the base class; the joints must outlive the solve (they do: the world owns the step).
 #pragma once
@@ -117,16 +67,17 @@ class WarmStartSolver final : public btSequentialImpulseConstraintSolver {
   };
   void buildChainBlock();
   void solveChainBlock();
-  // Tip contacts (see above): gather the rows and build both Delassus matrices; solve them once.
+  // Tip contacts (docs/design/solver.md): gather the rows and build both Delassus matrices; solve them once.
   void buildTipContacts();
   void solveTipContacts();
-  // Scale each contact's two friction rows back onto the Coulomb cone (see above).
+  // Scale each contact's two friction rows back onto the Coulomb cone (docs/design/solver.md).
   void projectFrictionCones();
   // Apply joint impulse increments dx (one Vector6 per block joint) to the rows and bodies.
   void applyChainImpulse(const std::vector<Vector6>& dx);
   // x <- K^-1 x with the factorisation of buildChainBlock (x: one Vector6 per block joint).
   void solveInPlace(std::vector<Vector6>& x) const;
   Vector6 bodyVelocity(int body) const;
+  bool inChain(int body) const;  // whether solver body `body` is a piece of the chain block
   // Solver body id of the tip: body B of the sliding joint, which carries the growth motor (motor_joint_ >= 0).
   int tipBody() const { return block_[static_cast<std::size_t>(motor_joint_)].body[1]; }
 
@@ -145,6 +96,9 @@ class WarmStartSolver final : public btSequentialImpulseConstraintSolver {
     Vector6 mobility;    // velocity change of the tip per unit impulse, chain not responding
     double rhs = 0.0;    // rhs / jacDiagABInv (velocity units)
     double compliance = 0.0;  // cfm / jacDiagABInv
+    int other = -1;           // solver body id of the dynamic body touched; -1: static geometry
+    Vector6 other_jacobian = Vector6::Zero();  // on the other body: (normal, relpos x normal)
+    Vector6 other_mobility = Vector6::Zero();  // velocity change of the other body per unit impulse
   };
   std::vector<TipContact> tip_contacts_;
   std::vector<std::vector<Vector6>> tip_response_;  // per contact: joint impulse response -K^-1 J dv_tip (motor free)

@@ -344,6 +344,34 @@ TEST(BodySim, FreezingKeepsTipTrajectory) {
   EXPECT_LT(worst, std::max(0.01 * travel, 2.0 * amplified));
 }
 
+// Pushing a free body: the tip grows at 5 cm/s into a 100 g box resting 3 cm ahead on the floor. The box's floor
+// friction (mu 0.5 x 0.5 combined, 0.25 N) is far below the tip's thrust (p pi R^2 / 2 = 13.7 N at 14 kPa with the
+// holding tail), so the tip must advance at the motor's speed, 0.1 m in 2 s, and the box with it, at every step.
+// Left to PGS (the tip's contact with a dynamic body seeing only the tip's 0.5 g), the push fell short at larger
+// steps: 0.096, 0.092 and 0.080 m of tip advance at 1, 2 and 5 ms.
+TEST(BodySim, TipPushesAFreeBodyAtTheGrowthSpeedAtEveryStep) {
+  const double R = model::competitionRobot().body_radius_m;
+  const double p = 14e3;
+  for (const double h : {1e-3, 2e-3, 5e-3}) {
+    VineSim sim(config(0.025, 0.5, true, R));
+    sim.addGroundPlane(0.0, SurfaceProperties{0.5});
+    const Eigen::Vector3d box_start(0.5 + 0.03 + 0.05, 0.0, 0.05);
+    sim.addBox(Eigen::Vector3d(0.05, 0.05, 0.05), box_start, Eigen::Quaterniond::Identity(), 0.1,
+               SurfaceProperties{0.5});
+    BodyInputs in = inputs(0.05, p);
+    in.tail_tension_n = 0.5 * p * std::numbers::pi * R * R;
+    const Eigen::Vector3d tip_start = sim.body().tipPosition();
+    for (int k = 0; k < static_cast<int>(std::lround(2.0 / h)); ++k) sim.step(in, h);
+    const double advance = sim.body().tipPosition().x() - tip_start.x();
+    const double pushed = sim.dynamicBodyPosition(0).x() - box_start.x();
+    std::printf("push at h = %.0f ms: tip advanced %.4f m (commanded 0.1), box moved %.4f m\n", 1e3 * h, advance,
+                pushed);
+    EXPECT_NEAR(advance, 0.1, 0.002) << "h = " << h;
+    // The box moves with the tip once the capsule's end (R beyond the tip point) has closed the 3 cm gap.
+    EXPECT_NEAR(pushed, advance - (0.03 - R), 0.005) << "h = " << h;
+  }
+}
+
 // State capture / restore: a run restored from a snapshot continues bit-identically with the original (growth,
 // link spawning, steering, contact with the floor and with a dynamic box); compared through stateHash.
 TEST(BodySim, RestoredRunContinuesBitIdentically) {
