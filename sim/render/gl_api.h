@@ -38,6 +38,7 @@ namespace vine::render {
   X(PFNGLDELETEBUFFERSPROC, DeleteBuffers)                                \
   X(PFNGLBINDBUFFERPROC, BindBuffer)                                      \
   X(PFNGLBUFFERDATAPROC, BufferData)                                      \
+  X(PFNGLBUFFERSUBDATAPROC, BufferSubData)                                \
   X(PFNGLGENVERTEXARRAYSPROC, GenVertexArrays)                            \
   X(PFNGLDELETEVERTEXARRAYSPROC, DeleteVertexArrays)                      \
   X(PFNGLBINDVERTEXARRAYPROC, BindVertexArray)                            \
@@ -87,6 +88,7 @@ namespace vine::render {
   X(PFNGLRENDERBUFFERSTORAGEMULTISAMPLEPROC, RenderbufferStorageMultisample) \
   X(PFNGLBLITFRAMEBUFFERPROC, BlitFramebuffer)                            \
   X(PFNGLDRAWELEMENTSPROC, DrawElements)                                  \
+  X(PFNGLDRAWELEMENTSBASEVERTEXPROC, DrawElementsBaseVertex)              \
   X(PFNGLDRAWARRAYSPROC, DrawArrays)
 
 struct GlApi {

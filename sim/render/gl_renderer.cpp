@@ -16,11 +16,11 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstring>
 #include <numbers>
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -39,7 +39,7 @@ constexpr int kMaxLights = 8;
 constexpr double kPi = std::numbers::pi;
 
 // Lit shading in linear space, sRGB in and out (pow 2.2 is close enough to
-// the sRGB curve for figures). Two-sided: normals are flipped towards the
+// the sRGB curve for figures; linear(), below, for the uniform colours). Two-sided: normals are flipped towards the
 // viewer, so open shells (the cap, tunnel meshes) shade from both sides.
 constexpr const char* kLitVertex = R"(#version 330 core
 layout(location = 0) in vec3 a_pos;
@@ -52,13 +52,16 @@ uniform float u_normal_offset;
 uniform float u_sky_offset;
 out vec3 v_world;
 out vec3 v_normal;
-out vec3 v_colour;
 out vec4 v_light;
 out vec4 v_sky;
+// The linear colour, per vertex rather than per fragment (llvmpipe
+// evaluates each pow for every pixel); flat, as every triangle has one
+// colour (scene_mesh.h).
+flat out vec3 v_base;
 void main() {
   v_world = a_pos;
   v_normal = a_normal;
-  v_colour = a_colour;
+  v_base = pow(max(a_colour, vec3(0.0)), vec3(2.2));
   // Normal-offset shadow lookup: moving the sample point off the surface by a
   // texel or two removes shadow acne without a large depth bias.
   v_light = u_light_view_proj * vec4(a_pos + u_normal_offset * a_normal, 1.0);
@@ -67,23 +70,28 @@ void main() {
 }
 )";
 
-// The lit fragment shader's body; compiled twice, with CUT defined for the
-// draws that discard fragments (clip plane, one side of a shell), without
-// for the plain opaque draws: a shader that can discard loses llvmpipe's
-// early depth test, so the plain draws keep it.
+// The lit fragment shader's body, compiled per number of lights (LIGHTS,
+// 0..kMaxLights) and twice for each: with CUT defined for the draws that
+// discard fragments or blend (clip plane, one side of a shell, opacity),
+// without for the plain opaque draws. A shader that can discard loses
+// llvmpipe's early depth test, so the plain draws keep it; and llvmpipe runs
+// both sides of every branch and a loop's body at least once for all
+// pixels, so what a draw does not need is compiled out rather than skipped.
 constexpr const char* kLitFragmentBody = R"(
 in vec3 v_world;
 in vec3 v_normal;
-in vec3 v_colour;
 in vec4 v_light;
 in vec4 v_sky;
+flat in vec3 v_base;
 out vec4 o_colour;
 uniform vec3 u_eye;
+#ifdef CUT
 uniform int u_clip_on;
 uniform vec4 u_clip;
 uniform float u_alpha;
 uniform int u_shell;
 uniform int u_face;
+#endif
 uniform int u_sky_on;
 uniform sampler2DShadow u_sky_map;
 uniform int u_has_sun;
@@ -92,34 +100,37 @@ uniform vec3 u_sun_dir;
 uniform vec3 u_sun_colour;
 uniform sampler2DShadow u_shadow_map;
 uniform float u_shadow_texel;
+uniform vec4 u_shadow_bounds;
 uniform float u_ambient;
-uniform vec3 u_sky;
-uniform int u_light_count;
-uniform int u_light_type[8];
-uniform vec3 u_light_pos[8];
-uniform vec3 u_light_dir[8];
-uniform vec3 u_light_colour[8];
-uniform float u_light_range[8];
-uniform float u_light_cos[8];
-uniform float u_light_cos_inner[8];
+uniform vec3 u_sky_linear;
+uniform vec3 u_grid_linear;
+#if LIGHTS > 0
+uniform int u_light_type[LIGHTS];
+uniform vec3 u_light_pos[LIGHTS];
+uniform vec3 u_light_dir[LIGHTS];
+uniform vec3 u_light_colour[LIGHTS];
+uniform float u_light_range[LIGHTS];
+uniform float u_light_cos[LIGHTS];
+uniform float u_light_cos_inner[LIGHTS];
+#endif
 uniform float u_grid_spacing;
-uniform vec3 u_grid_colour;
-
-vec3 toLinear(vec3 c) { return pow(max(c, vec3(0.0)), vec3(2.2)); }
 
 // Four bilinear comparison taps `d` apart around the point's depth-map
 // position: a soft edge of about 2d + 1 texels for four fetches. Outside
-// the map: visible.
-float depthTest4(sampler2DShadow map, vec4 clip, float d) {
+// `bounds` (x0, y0, x1, y1 in the map's [0, 1]): visible.
+float depthTest4(sampler2DShadow map, vec4 clip, float d, vec4 bounds) {
   vec3 p = clip.xyz / clip.w * 0.5 + 0.5;
-  if (p.x <= 0.0 || p.x >= 1.0 || p.y <= 0.0 || p.y >= 1.0 || p.z >= 1.0) return 1.0;
+  if (p.x <= bounds.x || p.x >= bounds.z || p.y <= bounds.y || p.y >= bounds.w || p.z >= 1.0) return 1.0;
   float s = texture(map, vec3(p.xy + vec2(-d, -d), p.z)) + texture(map, vec3(p.xy + vec2(d, -d), p.z)) +
             texture(map, vec3(p.xy + vec2(-d, d), p.z)) + texture(map, vec3(p.xy + vec2(d, d), p.z));
   return 0.25 * s;
 }
 
-// The sun's shadow map, taps half a texel apart (a 3x3-texel soft edge).
-float sunVisibility() { return u_shadows == 0 ? 1.0 : depthTest4(u_shadow_map, v_light, 0.5 * u_shadow_texel); }
+// The sun's shadow map, taps half a texel apart (a 3x3-texel soft edge),
+// within the part of the map that was drawn.
+float sunVisibility() {
+  return u_shadows == 0 ? 1.0 : depthTest4(u_shadow_map, v_light, 0.5 * u_shadow_texel, u_shadow_bounds);
+}
 
 // Share of the sky fill that reaches this point: 1 in the open, low under a
 // roof, from the depth of the topmost surfaces seen from straight above.
@@ -150,7 +161,7 @@ void main() {
   if (u_face != 0 && facing * float(u_face) < 0.0) discard;
 #endif
   if (facing < 0.0) n = -n;
-  vec3 base = toLinear(v_colour);
+  vec3 base = v_base;
   if (u_grid_spacing > 0.0) {
     vec2 g = v_world.xy / u_grid_spacing;
     vec2 w = max(fwidth(g), vec2(1e-6));
@@ -158,14 +169,15 @@ void main() {
     float line = 1.0 - min(min(d.x, d.y), 1.0);
     // Fade the grid where its cells shrink below a few pixels (no moire).
     line *= clamp(1.0 - (max(w.x, w.y) - 0.15) / 0.25, 0.0, 1.0);
-    base = mix(base, toLinear(u_grid_colour), 0.85 * line);
+    base = mix(base, u_grid_linear, 0.85 * line);
   }
   // Hemisphere fill: sky colour from above, a darker bounce from below.
   // Under cover (a tunnel roof) a tenth of it remains: light bounced in.
-  vec3 fill = u_ambient * mix(0.1, 1.0, skyVisibility()) * mix(vec3(0.30, 0.28, 0.26), toLinear(u_sky), 0.5 + 0.5 * n.z);
+  vec3 fill = u_ambient * mix(0.1, 1.0, skyVisibility()) * mix(vec3(0.30, 0.28, 0.26), u_sky_linear, 0.5 + 0.5 * n.z);
   vec3 c = base * fill;
   if (u_has_sun != 0) c += sunVisibility() * shade(base, n, v, -u_sun_dir, u_sun_colour);
-  for (int i = 0; i < u_light_count; ++i) {
+#if LIGHTS > 0
+  for (int i = 0; i < LIGHTS; ++i) {
     if (u_light_type[i] == 0) {
       c += shade(base, n, v, -u_light_dir[i], u_light_colour[i]);
       continue;
@@ -178,9 +190,14 @@ void main() {
     if (u_light_type[i] == 2) att *= smoothstep(u_light_cos[i], u_light_cos_inner[i], dot(-l, u_light_dir[i]));
     c += att * shade(base, n, v, l, u_light_colour[i]);
   }
+#endif
   // A thin clear shell seen edge-on crosses more material: opacity grows as
   // 1 - (1 - alpha)^(1 / cos(incidence)), so the cap's outline shows.
+#ifdef CUT
   float alpha = u_shell != 0 ? 1.0 - pow(1.0 - u_alpha, 1.0 / max(abs(facing), 0.08)) : u_alpha;
+#else
+  float alpha = 1.0;
+#endif
   o_colour = vec4(pow(clamp(c, 0.0, 1.0), vec3(1.0 / 2.2)), alpha);
 }
 )";
@@ -274,6 +291,12 @@ void main() {
   o_colour = vec4(c * pow(fall, 1.0 / 2.2), 1.0);
 }
 )";
+
+// The shaders' sRGB -> linear, for uniform colours.
+Rgb linear(const Rgb& c) {
+  const auto l = [](double v) { return std::pow(std::max(v, 0.0), 2.2); };
+  return {l(c.r), l(c.g), l(c.b)};
+}
 
 Eigen::Matrix4d lookAt(const Eigen::Vector3d& eye, const Eigen::Vector3d& target, const Eigen::Vector3d& up) {
   const Eigen::Vector3d f = (target - eye).normalized();
@@ -437,10 +460,46 @@ std::array<FaceRect, 6> neededFaceRects(int w, int h, double f, int n) {
   return rects;
 }
 
-// Index ranges of the geometry groups in the one uploaded index buffer.
+// Texels [x0, x1) x [y0, y1) of a depth map.
+struct TexelRect {
+  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+};
+
+// The texels of a side x side depth map seen through `view_proj` (an
+// orthographic projection) that the bounds can cover, with 4 texels more
+// on each side, within the map.
+TexelRect coveredTexels(const Eigen::Matrix4d& view_proj, const Bounds& b, int side) {
+  Eigen::Vector2d lo = Eigen::Vector2d::Constant(1e300), hi = Eigen::Vector2d::Constant(-1e300);
+  for (int k = 0; k < 8; ++k) {
+    const Eigen::Vector3d corner((k & 1) != 0 ? b.max_m.x() : b.min_m.x(), (k & 2) != 0 ? b.max_m.y() : b.min_m.y(),
+                                 (k & 4) != 0 ? b.max_m.z() : b.min_m.z());
+    const Eigen::Vector4d clip = view_proj * corner.homogeneous();
+    const Eigen::Vector2d texel = ((0.5 / clip.w()) * clip.head<2>()).array() + 0.5;
+    lo = lo.cwiseMin(side * texel);
+    hi = hi.cwiseMax(side * texel);
+  }
+  const auto at = [side](double v) { return static_cast<int>(std::clamp(v, 0.0, static_cast<double>(side))); };
+  return {at(std::floor(lo.x()) - 4.0), at(std::floor(lo.y()) - 4.0), at(std::ceil(hi.x()) + 4.0),
+          at(std::ceil(hi.y()) + 4.0)};
+}
+
+// Where the shader may sample a map drawn within `r`: four bilinear taps
+// half a texel from a point read the texels within 1.5 of it, so 2 texels
+// in from the rectangle's edges; where the rectangle reaches the map's
+// edge, up to it (beyond, the border reads as lit).
+std::array<float, 4> sampledBounds(const TexelRect& r, int side) {
+  const auto inner = [side](int edge, int step) {
+    return static_cast<float>(edge == 0 || edge == side ? edge : edge + step) / static_cast<float>(side);
+  };
+  return {inner(r.x0, 2), inner(r.y0, 2), inner(r.x1, -2), inner(r.y1, -2)};
+}
+
+// Where a geometry group is in the one vertex and one index buffer: its
+// indices count from its own first vertex (base_vertex).
 struct Range {
-  std::size_t first = 0;
-  std::size_t count = 0;
+  std::size_t first = 0;  // first index
+  std::size_t count = 0;  // number of indices
+  GLint base_vertex = 0;
 };
 struct Ranges {
   Range ground, obstacles, robot, cap_shell;
@@ -450,6 +509,7 @@ struct Ranges {
 // What stays the same across the views of one frame (the six cube faces
 // of a fisheye frame share it).
 struct FrameSetup {
+  GLuint lit = 0, lit_cut = 0;  // the lit programs for this frame's number of lights
   Ranges ranges;
   std::optional<ClipPlane> clip;
   bool translucent_obstacles = false;
@@ -460,14 +520,18 @@ struct FrameSetup {
   Rgb grid_colour;
 };
 
+// The lit program and its CUT variant for one number of lights.
+struct LitPrograms {
+  GLuint plain = 0, cut = 0;
+};
+
 class GlRenderer final : public Renderer {
  public:
   GlRenderer(std::unique_ptr<GlContext> context, int width, int height, RenderOptions options)
       : context_(std::move(context)), gl_(*context_), width_(width), height_(height), options_(options) {
     context_->makeCurrent();
     description_ = glString(GL_RENDERER) + " / " + glString(GL_VERSION);
-    lit_ = link(kLitVertex, std::string(kVersion) + kLitFragmentBody);
-    lit_cut_ = link(kLitVertex, std::string(kVersionCut) + kLitFragmentBody);
+    litPrograms(0);
     depth_ = link(kDepthVertex, std::string(kVersion) + kDepthFragmentBody);
     depth_cut_ = link(kDepthVertex, std::string(kVersionCut) + kDepthFragmentBody);
     fxaa_ = link(kScreenVertex, kFxaaFragment);
@@ -479,7 +543,11 @@ class GlRenderer final : public Renderer {
   ~GlRenderer() override {
     // Tear down with the context current; the context itself goes last.
     context_->makeCurrent();
-    for (const GLuint p : {lit_, lit_cut_, depth_, depth_cut_, fxaa_, fisheye_}) gl_.DeleteProgram(p);
+    for (const LitPrograms& l : lit_) {
+      if (l.plain != 0) gl_.DeleteProgram(l.plain);
+      if (l.cut != 0) gl_.DeleteProgram(l.cut);
+    }
+    for (const GLuint p : {depth_, depth_cut_, fxaa_, fisheye_}) gl_.DeleteProgram(p);
     gl_.DeleteVertexArrays(1, &screen_vao_);
     gl_.DeleteVertexArrays(1, &vao_);
     const GLuint buffers[] = {vbo_, ebo_};
@@ -533,6 +601,10 @@ class GlRenderer final : public Renderer {
       throw std::invalid_argument("directional light: direction must be non-zero and finite");
     }
     const Eigen::Vector3d sun_dir = sun.direction.normalized();
+    const int light_count = std::min(static_cast<int>(others.size()), kMaxLights);
+    const LitPrograms& programs = litPrograms(light_count);
+    fs.lit = programs.plain;
+    fs.lit_cut = programs.cut;
     const bool draw_sun = scene.lights.empty() || have_sun;
 
     const Bounds& casters = geo.casters;
@@ -540,13 +612,19 @@ class GlRenderer final : public Renderer {
     const bool shadows = options_.shadows && draw_sun && any_caster;
     Eigen::Matrix4d light_view_proj = Eigen::Matrix4d::Identity();
     double shadow_texel = 0.0;
+    std::array<float, 4> shadow_bounds{0.0f, 0.0f, 1.0f, 1.0f};
     if (shadows) {
       const double r = std::max(casters.radius(), 0.05);
       const Eigen::Vector3d c = casters.centre();
       const Eigen::Vector3d up = std::abs(sun_dir.z()) > 0.9 ? Eigen::Vector3d::UnitY() : Eigen::Vector3d::UnitZ();
       light_view_proj = ortho(r, r, 0.0, 4.0 * r) * lookAt(c - 2.0 * r * sun_dir, c, up);
       shadow_texel = 1.0 / options_.shadow_map_px;
-      drawDepthMap(shadow_fbo_, options_.shadow_map_px, fs, light_view_proj);
+      // Only the texels the casters can cover are cleared and drawn (a long
+      // course covers a strip of its bounding sphere's square); the shader
+      // takes the rest as lit, as a cleared texel would read.
+      const TexelRect drawn = coveredTexels(light_view_proj, casters, options_.shadow_map_px);
+      shadow_bounds = sampledBounds(drawn, options_.shadow_map_px);
+      drawDepthMap(shadow_fbo_, options_.shadow_map_px, fs, light_view_proj, &drawn);
     }
     // Sky occlusion: the topmost surfaces seen from straight above.
     const bool sky = any_caster;
@@ -562,7 +640,7 @@ class GlRenderer final : public Renderer {
                              Eigen::Vector3d::UnitY());
       sky_texel = 1.0 / kSkyMapPx;
       sky_offset = 2.0 * 2.0 * hw * sky_texel;
-      drawDepthMap(sky_fbo_, kSkyMapPx, fs, sky_view_proj);
+      drawDepthMap(sky_fbo_, kSkyMapPx, fs, sky_view_proj, nullptr);
     }
 
     // Main camera clip planes from the drawn geometry.
@@ -578,7 +656,7 @@ class GlRenderer final : public Renderer {
     }
     far = std::max(far, 2.0 * near);
 
-    for (const GLuint lit : {lit_, lit_cut_}) {
+    for (const GLuint lit : {fs.lit, fs.lit_cut}) {
       gl_.UseProgram(lit);
       setMatrix(lit, "u_light_view_proj", light_view_proj);
       setMatrix(lit, "u_sky_view_proj", sky_view_proj);
@@ -593,16 +671,18 @@ class GlRenderer final : public Renderer {
       gl_.Uniform3f(loc(lit, "u_sun_colour"), f(sun.colour.r * sun.intensity), f(sun.colour.g * sun.intensity),
                     f(sun.colour.b * sun.intensity));
       gl_.Uniform1f(loc(lit, "u_shadow_texel"), f(shadow_texel));
+      gl_.Uniform4f(loc(lit, "u_shadow_bounds"), shadow_bounds[0], shadow_bounds[1], shadow_bounds[2],
+                    shadow_bounds[3]);
       gl_.Uniform1f(loc(lit, "u_ambient"), f(scene.ambient));
-      gl_.Uniform3f(loc(lit, "u_sky"), f(scene.background.r), f(scene.background.g), f(scene.background.b));
-      setLights(lit, others);
+      setColour(lit, "u_sky_linear", linear(scene.background));
+      setLights(lit, others, light_count);
       gl_.Uniform1i(loc(lit, "u_shadow_map"), 0);
       gl_.Uniform1i(loc(lit, "u_sky_map"), 1);
       gl_.Uniform1f(loc(lit, "u_alpha"), 1.0f);
       gl_.Uniform1i(loc(lit, "u_shell"), 0);
       gl_.Uniform1i(loc(lit, "u_face"), 0);
       gl_.Uniform1f(loc(lit, "u_grid_spacing"), 0.0f);
-      gl_.Uniform3f(loc(lit, "u_grid_colour"), f(fs.grid_colour.r), f(fs.grid_colour.g), f(fs.grid_colour.b));
+      setColour(lit, "u_grid_linear", linear(fs.grid_colour));
     }
     gl_.ActiveTexture(GL_TEXTURE0);
     gl_.BindTexture(GL_TEXTURE_2D, shadow_tex_);
@@ -645,6 +725,10 @@ class GlRenderer final : public Renderer {
     gl_.UniformMatrix4fv(loc(program, name), 1, GL_FALSE, a.data());
   }
 
+  void setColour(GLuint program, const char* name, const Rgb& c) {
+    gl_.Uniform3f(loc(program, name), f(c.r), f(c.g), f(c.b));
+  }
+
   void setClip(GLuint program, const std::optional<ClipPlane>& clip) {
     gl_.Uniform1i(loc(program, "u_clip_on"), clip ? 1 : 0);
     if (clip) {
@@ -658,8 +742,8 @@ class GlRenderer final : public Renderer {
     gl_.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   }
 
-  void setLights(GLuint lit, const std::vector<const Light*>& lights) {
-    const int n = std::min(static_cast<int>(lights.size()), kMaxLights);
+  // The first n of `lights` (the program was compiled for n).
+  void setLights(GLuint lit, const std::vector<const Light*>& lights, int n) {
     std::array<GLint, kMaxLights> type{};
     std::array<float, 3 * kMaxLights> pos{}, dir{}, col{};
     std::array<float, kMaxLights> range{}, cosine{}, cosine_inner{};
@@ -687,14 +771,25 @@ class GlRenderer final : public Renderer {
       cosine[k] = f(std::cos(l.cone_half_angle_rad));
       cosine_inner[k] = f(std::cos(0.5 * l.cone_half_angle_rad));
     }
-    gl_.Uniform1i(loc(lit, "u_light_count"), n);
-    gl_.Uniform1iv(loc(lit, "u_light_type"), kMaxLights, type.data());
-    gl_.Uniform3fv(loc(lit, "u_light_pos"), kMaxLights, pos.data());
-    gl_.Uniform3fv(loc(lit, "u_light_dir"), kMaxLights, dir.data());
-    gl_.Uniform3fv(loc(lit, "u_light_colour"), kMaxLights, col.data());
-    gl_.Uniform1fv(loc(lit, "u_light_range"), kMaxLights, range.data());
-    gl_.Uniform1fv(loc(lit, "u_light_cos"), kMaxLights, cosine.data());
-    gl_.Uniform1fv(loc(lit, "u_light_cos_inner"), kMaxLights, cosine_inner.data());
+    if (n == 0) return;
+    gl_.Uniform1iv(loc(lit, "u_light_type"), n, type.data());
+    gl_.Uniform3fv(loc(lit, "u_light_pos"), n, pos.data());
+    gl_.Uniform3fv(loc(lit, "u_light_dir"), n, dir.data());
+    gl_.Uniform3fv(loc(lit, "u_light_colour"), n, col.data());
+    gl_.Uniform1fv(loc(lit, "u_light_range"), n, range.data());
+    gl_.Uniform1fv(loc(lit, "u_light_cos"), n, cosine.data());
+    gl_.Uniform1fv(loc(lit, "u_light_cos_inner"), n, cosine_inner.data());
+  }
+
+  // The lit programs for n lights, linked on first use.
+  const LitPrograms& litPrograms(int n) {
+    LitPrograms& l = lit_[static_cast<std::size_t>(n)];
+    if (l.plain == 0) {
+      const std::string lights = "#define LIGHTS " + std::to_string(n) + "\n";
+      l.plain = link(kLitVertex, kVersion + lights + kLitFragmentBody);
+      l.cut = link(kLitVertex, kVersionCut + lights + kLitFragmentBody);
+    }
+    return l;
   }
 
   GLuint compile(GLenum type, const std::string& text) {
@@ -860,44 +955,69 @@ class GlRenderer final : public Renderer {
     }
   }
 
-  // Every group in one vertex and one index buffer.
+  // Every group into one vertex and one index buffer, each copied once, as
+  // tessellated (drawn with its base vertex). The buffers keep their storage
+  // across frames and grow by half again when too small: a frame sequence's
+  // growing robot neither re-allocates them every frame nor gets a
+  // concatenated copy of its geometry.
   Ranges upload(const SceneGeometry& geo) {
-    std::vector<float> vertices;
-    std::vector<std::uint32_t> indices;
-    const auto append = [&](const MeshBuffer& m) {
-      const auto base = static_cast<std::uint32_t>(vertices.size() / MeshBuffer::kFloatsPerVertex);
-      Range r{indices.size(), m.indices.size()};
-      vertices.insert(vertices.end(), m.vertices.begin(), m.vertices.end());
-      for (const auto i : m.indices) indices.push_back(i + base);
-      return r;
-    };
-    Ranges r;
-    r.ground = append(geo.ground);
-    r.obstacles = append(geo.obstacles);
-    r.robot = append(geo.robot);
-    r.cap_shell = append(geo.cap_shell);
-    for (const auto& g : geo.ghosts) r.ghosts.push_back(append(g));
+    std::vector<const MeshBuffer*> groups = {&geo.ground, &geo.obstacles, &geo.robot, &geo.cap_shell};
+    for (const auto& g : geo.ghosts) groups.push_back(&g);
+    std::size_t vertex_bytes = 0, index_bytes = 0;
+    for (const MeshBuffer* m : groups) {
+      vertex_bytes += m->vertices.size() * sizeof(float);
+      index_bytes += m->indices.size() * sizeof(std::uint32_t);
+    }
     gl_.BindVertexArray(vao_);
     gl_.BindBuffer(GL_ARRAY_BUFFER, vbo_);
-    gl_.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(float)), vertices.data(),
-                   GL_STREAM_DRAW);
-    gl_.BufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size() * sizeof(std::uint32_t)),
-                   indices.data(), GL_STREAM_DRAW);
+    reserve(GL_ARRAY_BUFFER, vertex_bytes, vbo_bytes_);
+    reserve(GL_ELEMENT_ARRAY_BUFFER, index_bytes, ebo_bytes_);
+    std::vector<Range> ranges;
+    std::size_t vertex_at = 0, index_at = 0;  // [bytes]
+    for (const MeshBuffer* m : groups) {
+      constexpr std::size_t kVertexBytes = MeshBuffer::kFloatsPerVertex * sizeof(float);
+      ranges.push_back({index_at / sizeof(std::uint32_t), m->indices.size(), static_cast<GLint>(vertex_at / kVertexBytes)});
+      const std::size_t vb = m->vertices.size() * sizeof(float), ib = m->indices.size() * sizeof(std::uint32_t);
+      if (vb > 0) gl_.BufferSubData(GL_ARRAY_BUFFER, static_cast<GLintptr>(vertex_at), static_cast<GLsizeiptr>(vb), m->vertices.data());
+      if (ib > 0) gl_.BufferSubData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLintptr>(index_at), static_cast<GLsizeiptr>(ib), m->indices.data());
+      vertex_at += vb;
+      index_at += ib;
+    }
+    Ranges r;
+    r.ground = ranges[0];
+    r.obstacles = ranges[1];
+    r.robot = ranges[2];
+    r.cap_shell = ranges[3];
+    r.ghosts.assign(ranges.begin() + 4, ranges.end());
     return r;
+  }
+
+  void reserve(GLenum target, std::size_t bytes, std::size_t& capacity) {
+    if (bytes <= capacity) return;
+    capacity = std::max(bytes, capacity + capacity / 2);
+    gl_.BufferData(target, static_cast<GLsizeiptr>(capacity), nullptr, GL_DYNAMIC_DRAW);
   }
 
   void draw(const Range& r) {
     if (r.count == 0) return;
-    gl_.DrawElements(GL_TRIANGLES, static_cast<GLsizei>(r.count), GL_UNSIGNED_INT,
-                     reinterpret_cast<const void*>(static_cast<std::uintptr_t>(r.first * sizeof(std::uint32_t))));
+    gl_.DrawElementsBaseVertex(GL_TRIANGLES, static_cast<GLsizei>(r.count), GL_UNSIGNED_INT,
+                               reinterpret_cast<const void*>(static_cast<std::uintptr_t>(r.first * sizeof(std::uint32_t))),
+                               r.base_vertex);
   }
 
   // Depth of what casts shadows and roofs the sky: the robot, and the
   // obstacles unless they are drawn translucent, cut by the clip plane.
-  void drawDepthMap(GLuint fbo, int side, const FrameSetup& fs, const Eigen::Matrix4d& view_proj) {
+  // Within `only` (the whole map when null).
+  void drawDepthMap(GLuint fbo, int side, const FrameSetup& fs, const Eigen::Matrix4d& view_proj,
+                    const TexelRect* only) {
     gl_.BindFramebuffer(GL_FRAMEBUFFER, fbo);
     gl_.Viewport(0, 0, side, side);
-    gl_.Disable(GL_SCISSOR_TEST);
+    if (only != nullptr) {
+      gl_.Enable(GL_SCISSOR_TEST);
+      gl_.Scissor(only->x0, only->y0, only->x1 - only->x0, only->y1 - only->y0);
+    } else {
+      gl_.Disable(GL_SCISSOR_TEST);
+    }
     gl_.DepthMask(GL_TRUE);
     gl_.Clear(GL_DEPTH_BUFFER_BIT);
     gl_.Enable(GL_DEPTH_TEST);
@@ -917,6 +1037,7 @@ class GlRenderer final : public Renderer {
       draw(fs.ranges.obstacles);
     }
     gl_.Disable(GL_POLYGON_OFFSET_FILL);
+    gl_.Disable(GL_SCISSOR_TEST);
   }
 
   // One view into the bound framebuffer: the opaque pass, then the
@@ -928,30 +1049,30 @@ class GlRenderer final : public Renderer {
     gl_.DepthMask(GL_TRUE);
     gl_.Disable(GL_BLEND);
     gl_.BindVertexArray(vao_);
-    for (const GLuint lit : {lit_, lit_cut_}) {
+    for (const GLuint lit : {fs.lit, fs.lit_cut}) {
       gl_.UseProgram(lit);
       setMatrix(lit, "u_view_proj", view_proj);
     }
-    gl_.UseProgram(lit_);
+    gl_.UseProgram(fs.lit);
     if (fs.ranges.ground.count > 0) {
-      gl_.Uniform1f(loc(lit_, "u_grid_spacing"), f(fs.grid_spacing_m));
+      gl_.Uniform1f(loc(fs.lit, "u_grid_spacing"), f(fs.grid_spacing_m));
       // Slightly behind: a floor laid on the ground (a duct's) hides the grid.
       gl_.Enable(GL_POLYGON_OFFSET_FILL);
       gl_.PolygonOffset(1.0f, 2.0f);
       draw(fs.ranges.ground);
       gl_.Disable(GL_POLYGON_OFFSET_FILL);
-      gl_.Uniform1f(loc(lit_, "u_grid_spacing"), 0.0f);
+      gl_.Uniform1f(loc(fs.lit, "u_grid_spacing"), 0.0f);
     }
     draw(fs.ranges.robot);
     if (!fs.translucent_obstacles && !fs.clip) draw(fs.ranges.obstacles);
 
-    gl_.UseProgram(lit_cut_);
+    gl_.UseProgram(fs.lit_cut);
     if (!fs.translucent_obstacles && fs.clip) {
-      setClip(lit_cut_, fs.clip);
+      setClip(fs.lit_cut, fs.clip);
       draw(fs.ranges.obstacles);
     }
-    setClip(lit_cut_, std::nullopt);
-    const GLint alpha = loc(lit_cut_, "u_alpha"), shell = loc(lit_cut_, "u_shell"), face = loc(lit_cut_, "u_face");
+    setClip(fs.lit_cut, std::nullopt);
+    const GLint alpha = loc(fs.lit_cut, "u_alpha"), shell = loc(fs.lit_cut, "u_shell"), face = loc(fs.lit_cut, "u_face");
     gl_.Enable(GL_BLEND);
     gl_.BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
     gl_.DepthMask(GL_FALSE);
@@ -1045,17 +1166,26 @@ class GlRenderer final : public Renderer {
       gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_);
       gl_.BlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
     }
+    // RGBA, the target's own format: Mesa copies it as it is (RGB would be
+    // a conversion pass); the alpha is dropped here, with the flip to rows
+    // top-down.
     gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo_);
     gl_.PixelStorei(GL_PACK_ALIGNMENT, 1);
-    std::vector<std::uint8_t> bottom_up(static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_) * 3);
-    gl_.ReadPixels(0, 0, width_, height_, GL_RGB, GL_UNSIGNED_BYTE, bottom_up.data());
+    const auto w = static_cast<std::size_t>(width_);
+    readback_.resize(w * static_cast<std::size_t>(height_) * 4);
+    gl_.ReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, readback_.data());
     gl_.BindFramebuffer(GL_FRAMEBUFFER, 0);
     const GLenum err = gl_.GetError();
     if (err != GL_NO_ERROR) throw std::runtime_error("renderer: GL error " + std::to_string(err) + " in a frame");
     Image image(width_, height_);
-    const std::size_t row = static_cast<std::size_t>(width_) * 3;
     for (int y = 0; y < height_; ++y) {
-      std::memcpy(image.pixel(0, y), bottom_up.data() + static_cast<std::size_t>(height_ - 1 - y) * row, row);
+      const std::uint8_t* src = readback_.data() + static_cast<std::size_t>(height_ - 1 - y) * w * 4;
+      std::uint8_t* dst = image.pixel(0, y);
+      for (std::size_t x = 0; x < w; ++x) {
+        dst[3 * x] = src[4 * x];
+        dst[3 * x + 1] = src[4 * x + 1];
+        dst[3 * x + 2] = src[4 * x + 2];
+      }
     }
     return image;
   }
@@ -1067,8 +1197,11 @@ class GlRenderer final : public Renderer {
   RenderOptions options_;
   Antialiasing aa_ = Antialiasing::Fxaa;  // as built (Msaa4 may fall back to Fxaa)
   std::string description_;
-  GLuint lit_ = 0, lit_cut_ = 0, depth_ = 0, depth_cut_ = 0, fxaa_ = 0, fisheye_ = 0;
+  std::array<LitPrograms, kMaxLights + 1> lit_{};  // by number of lights
+  GLuint depth_ = 0, depth_cut_ = 0, fxaa_ = 0, fisheye_ = 0;
   GLuint vao_ = 0, vbo_ = 0, ebo_ = 0, screen_vao_ = 0;
+  std::size_t vbo_bytes_ = 0, ebo_bytes_ = 0;  // storage of vbo_ and ebo_
+  std::vector<std::uint8_t> readback_;         // the last frame's RGBA rows, bottom-up
   GLuint scene_fbo_ = 0, scene_colour_rb_ = 0, scene_colour_tex_ = 0, scene_depth_ = 0;
   GLuint resolve_fbo_ = 0, resolve_colour_ = 0;
   GLuint shadow_fbo_ = 0, shadow_tex_ = 0;
