@@ -30,6 +30,7 @@ namespace vine::render {
   X(PFNGLSCISSORPROC, Scissor)                                            \
   X(PFNGLPOLYGONOFFSETPROC, PolygonOffset)                                \
   X(PFNGLFINISHPROC, Finish)                                              \
+  X(PFNGLFLUSHPROC, Flush)                                                \
   X(PFNGLREADPIXELSPROC, ReadPixels)                                      \
   X(PFNGLPIXELSTOREIPROC, PixelStorei)                                    \
   X(PFNGLREADBUFFERPROC, ReadBuffer)                                      \

@@ -571,7 +571,8 @@ class GlRenderer final : public Renderer {
     if (!(scene.ambient >= 0.0) || !std::isfinite(scene.ambient)) {
       throw std::invalid_argument("scene ambient must be >= 0 and finite");
     }
-    const SceneGeometry geo = buildGeometry(scene, camera.inside_tip_cap);
+    buildGeometry(scene, camera.inside_tip_cap, geometry_);
+    const SceneGeometry& geo = geometry_;
     FrameSetup fs;
     fs.clip = cutawayPlane(camera.cutaway, scene, camera);
     fs.translucent_obstacles = camera.cutaway.mode == Cutaway::Mode::Translucent;
@@ -1062,6 +1063,10 @@ class GlRenderer final : public Renderer {
       draw(fs.ranges.ground);
       gl_.Disable(GL_POLYGON_OFFSET_FILL);
       gl_.Uniform1f(loc(fs.lit, "u_grid_spacing"), 0.0f);
+      // llvmpipe rasterises a batch of draws once it is flushed: the
+      // ground, most of the pixels, is shaded while this thread prepares
+      // the robot's many small triangles.
+      gl_.Flush();
     }
     draw(fs.ranges.robot);
     if (!fs.translucent_obstacles && !fs.clip) draw(fs.ranges.obstacles);
@@ -1202,6 +1207,7 @@ class GlRenderer final : public Renderer {
   GLuint vao_ = 0, vbo_ = 0, ebo_ = 0, screen_vao_ = 0;
   std::size_t vbo_bytes_ = 0, ebo_bytes_ = 0;  // storage of vbo_ and ebo_
   std::vector<std::uint8_t> readback_;         // the last frame's RGBA rows, bottom-up
+  SceneGeometry geometry_;                     // the last frame's, refilled by the next
   GLuint scene_fbo_ = 0, scene_colour_rb_ = 0, scene_colour_tex_ = 0, scene_depth_ = 0;
   GLuint resolve_fbo_ = 0, resolve_colour_ = 0;
   GLuint shadow_fbo_ = 0, shadow_tex_ = 0;

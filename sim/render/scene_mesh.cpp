@@ -386,6 +386,15 @@ std::size_t SceneGeometry::triangleCount() const {
 
 SceneGeometry buildGeometry(const RenderScene& scene, bool inside_tip_cap) {
   SceneGeometry g;
+  buildGeometry(scene, inside_tip_cap, g);
+  return g;
+}
+
+void buildGeometry(const RenderScene& scene, bool inside_tip_cap, SceneGeometry& g) {
+  for (MeshBuffer* m : {&g.ground, &g.obstacles, &g.robot, &g.cap_shell}) m->clear();
+  g.ghosts.resize(scene.ghosts.size());
+  for (MeshBuffer& m : g.ghosts) m.clear();
+  g.casters = Bounds{};
   for (const auto& p : scene.primitives) appendPrimitive(p, g.obstacles);
   for (const auto& m : scene.meshes) appendMesh(m, g.obstacles);
   appendRobot(scene.robot, g.robot, inside_tip_cap ? nullptr : &g.cap_shell);
@@ -397,7 +406,7 @@ SceneGeometry buildGeometry(const RenderScene& scene, bool inside_tip_cap) {
     RenderRobot body = ghost.robot;
     body.base.reset();
     body.tip_cap.reset();
-    appendRobot(body, g.ghosts.emplace_back(), nullptr);
+    appendRobot(body, g.ghosts[i], nullptr);
     if (ghost.tip_mark && body.frames.size() >= 2) {
       // Around the tubes, ending at the tip.
       requirePositive(ghost.tip_mark_m, "ghost robot tip mark length");
@@ -428,7 +437,6 @@ SceneGeometry buildGeometry(const RenderScene& scene, bool inside_tip_cap) {
     g.ground.addTriangle(a, b, d);
     g.ground.addTriangle(a, d, e);
   }
-  return g;
 }
 
 }  // namespace vine::render

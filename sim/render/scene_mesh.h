@@ -23,6 +23,7 @@ struct MeshBuffer {
   std::vector<std::uint32_t> indices;  // triangles
 
   std::uint32_t addVertex(const Eigen::Vector3d& p_m, const Eigen::Vector3d& n, const Rgb& c);
+  void clear() { vertices.clear(); indices.clear(); }  // keeps the storage
   void addTriangle(std::uint32_t a, std::uint32_t b, std::uint32_t c) { indices.insert(indices.end(), {a, b, c}); }
   std::size_t vertexCount() const { return vertices.size() / kFloatsPerVertex; }
   std::size_t triangleCount() const { return indices.size() / 3; }
@@ -70,5 +71,8 @@ struct SceneGeometry {
 // tessellates it. The ground quad is centred under the objects and reaches
 // well past them (at least 10 m, or 4 bounding radii).
 SceneGeometry buildGeometry(const RenderScene& scene, bool inside_tip_cap);
+// The same into `out`, whose buffers keep their storage (a renderer refills
+// one per frame); on a throw `out` holds part of the scene.
+void buildGeometry(const RenderScene& scene, bool inside_tip_cap, SceneGeometry& out);
 
 }  // namespace vine::render
