@@ -39,8 +39,9 @@ constexpr int kMaxLights = 8;
 constexpr double kPi = std::numbers::pi;
 
 // Lit shading in linear space, sRGB in and out (pow 2.2 is close enough to
-// the sRGB curve for figures; linear(), below, for the uniform colours). Two-sided: normals are flipped towards the
-// viewer, so open shells (the cap, tunnel meshes) shade from both sides.
+// the sRGB curve for figures; linear(), below, for the uniform colours).
+// Two-sided: normals are flipped towards the viewer, so open shells (the
+// cap, tunnel meshes) shade from both sides.
 constexpr const char* kLitVertex = R"(#version 330 core
 layout(location = 0) in vec3 a_pos;
 layout(location = 1) in vec3 a_normal;
@@ -977,10 +978,17 @@ class GlRenderer final : public Renderer {
     std::size_t vertex_at = 0, index_at = 0;  // [bytes]
     for (const MeshBuffer* m : groups) {
       constexpr std::size_t kVertexBytes = MeshBuffer::kFloatsPerVertex * sizeof(float);
-      ranges.push_back({index_at / sizeof(std::uint32_t), m->indices.size(), static_cast<GLint>(vertex_at / kVertexBytes)});
+      ranges.push_back(
+          {index_at / sizeof(std::uint32_t), m->indices.size(), static_cast<GLint>(vertex_at / kVertexBytes)});
       const std::size_t vb = m->vertices.size() * sizeof(float), ib = m->indices.size() * sizeof(std::uint32_t);
-      if (vb > 0) gl_.BufferSubData(GL_ARRAY_BUFFER, static_cast<GLintptr>(vertex_at), static_cast<GLsizeiptr>(vb), m->vertices.data());
-      if (ib > 0) gl_.BufferSubData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLintptr>(index_at), static_cast<GLsizeiptr>(ib), m->indices.data());
+      if (vb > 0) {
+        gl_.BufferSubData(GL_ARRAY_BUFFER, static_cast<GLintptr>(vertex_at), static_cast<GLsizeiptr>(vb),
+                          m->vertices.data());
+      }
+      if (ib > 0) {
+        gl_.BufferSubData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLintptr>(index_at), static_cast<GLsizeiptr>(ib),
+                          m->indices.data());
+      }
       vertex_at += vb;
       index_at += ib;
     }
@@ -1001,9 +1009,9 @@ class GlRenderer final : public Renderer {
 
   void draw(const Range& r) {
     if (r.count == 0) return;
+    const auto offset = static_cast<std::uintptr_t>(r.first * sizeof(std::uint32_t));
     gl_.DrawElementsBaseVertex(GL_TRIANGLES, static_cast<GLsizei>(r.count), GL_UNSIGNED_INT,
-                               reinterpret_cast<const void*>(static_cast<std::uintptr_t>(r.first * sizeof(std::uint32_t))),
-                               r.base_vertex);
+                               reinterpret_cast<const void*>(offset), r.base_vertex);
   }
 
   // Depth of what casts shadows and roofs the sky: the robot, and the
@@ -1077,7 +1085,8 @@ class GlRenderer final : public Renderer {
       draw(fs.ranges.obstacles);
     }
     setClip(fs.lit_cut, std::nullopt);
-    const GLint alpha = loc(fs.lit_cut, "u_alpha"), shell = loc(fs.lit_cut, "u_shell"), face = loc(fs.lit_cut, "u_face");
+    const GLint alpha = loc(fs.lit_cut, "u_alpha"), shell = loc(fs.lit_cut, "u_shell");
+    const GLint face = loc(fs.lit_cut, "u_face");
     gl_.Enable(GL_BLEND);
     gl_.BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
     gl_.DepthMask(GL_FALSE);
