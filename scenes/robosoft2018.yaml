@@ -17,7 +17,7 @@ description: RoboSoft 2018 locomotion course, 9.5 m, four obstacles
 
 gravity_mps2: [0, 0, -9.81]
 duration_s: 240          # practice runs took under 3 minutes [P]; 4 min before "timeout"
-physics_step_s: 0.002   # same outcomes as 1 ms (docs/design/steering.md, "Speed of the course"), half the cost
+physics_step_s: 0.001   # 1 ms: at 2 ms no cylinder is displaced (docs/design/steering.md, "Speed of the course")
 control_period_s: 0.01   # controller preset rate (controller/config.cpp)
 log_rate_hz: 100
 
