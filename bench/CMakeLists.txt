@@ -19,3 +19,8 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/python.cmake OPTIONAL)
 add_executable(bench_profiler profiler_bench.cpp)
 target_link_libraries(bench_profiler PRIVATE vine_sim vine_scenes benchmark::benchmark vinesim::options)
 target_compile_definitions(bench_profiler PRIVATE VINESIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The cost of `vinesim fit` on the worked example (docs/fit-example.md).
+add_executable(bench_fit fit_bench.cpp)
+target_link_libraries(bench_fit PRIVATE vine_fit vine_sim vine_scenes benchmark::benchmark vinesim::options)
+target_compile_definitions(bench_fit PRIVATE VINESIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -49,6 +49,12 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 
+# Ceres Solver: the least-squares solver of `vinesim fit` (sim/fit/; why Ceres: docs/design/fit.md).
+find_package(Ceres REQUIRED)
+add_library(vinesim_dep_ceres INTERFACE)
+target_link_libraries(vinesim_dep_ceres INTERFACE Ceres::ceres)
+add_library(vinesim::dep_ceres ALIAS vinesim_dep_ceres)
+
 # The Python module (python/) and its benchmark. Debian's interpreter is
 # preferred over whatever `python3` is first on PATH (pyenv, a venv):
 # pybind11, NumPy and pytest come from Debian packages

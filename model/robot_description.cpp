@@ -89,17 +89,20 @@ std::string validate(const RobotDescription& d) {
   if (!(d.wall_material.youngs_modulus_pa > 0.0)) return "wall_material.youngs_modulus_pa must be > 0";
   if (!(d.wall_areal_density_kgpm2 > 0.0)) return "wall_areal_density_kgpm2 must be > 0";
   if (!(d.body_length_max_m > 0.0)) return "body_length_max_m must be > 0";
-  if (!(d.actuator_radius_m > 0.0) || !(d.actuator_radius_m < d.body_radius_m))
-    return "actuator_radius_m must be in (0, body_radius_m)";
-  if (!(d.actuator_wall_areal_density_kgpm2 >= 0.0)) return "actuator_wall_areal_density_kgpm2 must be >= 0";
-  if (!(d.pouch_length_m > 0.0)) return "pouch_length_m must be > 0";
-  if (!(d.actuator_wall_thickness_m > 0.0)) return "actuator_wall_thickness_m must be > 0";
-  if (!(d.actuator_film_modulus_pa > 0.0)) return "actuator_film_modulus_pa must be > 0";
-  // The pouch film's compliance a = p L0 / (2 E t) at the steering limit must leave room to shorten
-  // (model/pouch_motor.h: no contraction at all once a >= pi/2 - 1).
-  if (!(d.steering_pressure_max_pa * d.pouch_length_m /
-            (2.0 * d.actuator_film_modulus_pa * d.actuator_wall_thickness_m) < std::numbers::pi / 2.0 - 1.0))
-    return "the pouch film is too compliant for the steering pressure (p L0 / (2 E t) must be < pi/2 - 1)";
+  if (d.actuator_count < 0 || d.actuator_count > 3) return "actuator_count must be 0..3";
+  if (d.actuator_count > 0) {
+    if (!(d.actuator_radius_m > 0.0) || !(d.actuator_radius_m < d.body_radius_m))
+      return "actuator_radius_m must be in (0, body_radius_m)";
+    if (!(d.actuator_wall_areal_density_kgpm2 >= 0.0)) return "actuator_wall_areal_density_kgpm2 must be >= 0";
+    if (!(d.pouch_length_m > 0.0)) return "pouch_length_m must be > 0";
+    if (!(d.actuator_wall_thickness_m > 0.0)) return "actuator_wall_thickness_m must be > 0";
+    if (!(d.actuator_film_modulus_pa > 0.0)) return "actuator_film_modulus_pa must be > 0";
+    // The pouch film's compliance a = p L0 / (2 E t) at the steering limit must leave room to shorten
+    // (model/pouch_motor.h: no contraction at all once a >= pi/2 - 1).
+    if (!(d.steering_pressure_max_pa * d.pouch_length_m /
+              (2.0 * d.actuator_film_modulus_pa * d.actuator_wall_thickness_m) < std::numbers::pi / 2.0 - 1.0))
+      return "the pouch film is too compliant for the steering pressure (p L0 / (2 E t) must be < pi/2 - 1)";
+  }
   if (!(d.pressure_max_pa > 0.0)) return "pressure_max_pa must be > 0";
   if (!(d.steering_pressure_max_pa > 0.0)) return "steering_pressure_max_pa must be > 0";
   if (!(d.tape_mass_per_length_kgpm >= 0.0)) return "tape_mass_per_length_kgpm must be >= 0";
@@ -123,7 +126,7 @@ double evertedMassPerLength(const RobotDescription& d) {
   // inverted tail inside it (notes 1, 2.1). The tail carries its actuators and tape with it.
   constexpr double kLayers = 2.0;
   const double body = 2.0 * std::numbers::pi * d.body_radius_m * d.wall_areal_density_kgpm2;
-  const double actuators = 3.0 * 2.0 * std::numbers::pi * d.actuator_radius_m * d.actuator_wall_areal_density_kgpm2;
+  const double actuators = d.actuator_count * 2.0 * std::numbers::pi * d.actuator_radius_m * d.actuator_wall_areal_density_kgpm2;
   return kLayers * (body + actuators + d.tape_mass_per_length_kgpm) + d.accessory_mass_per_length_kgpm;
 }
 

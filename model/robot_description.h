@@ -43,6 +43,8 @@ struct RobotDescription {
   double actuator_radius_m = 0.0;             // r_a (inflated actuator tube radius)
   double actuator_wall_areal_density_kgpm2 = 0.0;  // actuator tube sheet (assumed the body material)
   std::array<double, 3> actuator_angles_rad{};     // psi_i in the cross-section (y, z) plane
+  int actuator_count = 3;                     // actuators fitted, 0..3: the first actuator_count of the three
+                                              // (0: a plain tube; the actuator fields then go unchecked)
   double pouch_length_m = 0.0;                // L0, heat-seal spacing (not in the paper; 3-5 cm per notes 4.1)
   double actuator_wall_thickness_m = 0.0;     // pouch film thickness t_a (its stretch bounds the blocked force)
   double actuator_film_modulus_pa = 0.0;      // pouch film in-plane modulus E_a

@@ -11,6 +11,9 @@ add_library(vine_scenes STATIC
   robot_loader.cpp
   teleop.cpp
   teleop_loader.cpp
+  csv_rows.cpp
+  measured_log.cpp
+  fit_file.cpp
   isolated_call.cpp
   mesh.cpp
   scene_loader.cpp

@@ -83,6 +83,18 @@ void readStation(const Node& n, RobotConfig& rc, Diagnostics& diags) {
     }
     r.finish();
   }
+  // A passive reel instead of the motor-driven spool: no drive, its own inertia and friction.
+  if (const Node* re = m.node("reel")) {
+    if (m.has("motor")) {
+      m.error("reel", "robot base_station: give a 'motor' (a motor-driven spool) or a 'reel' (a passive one), not both");
+    }
+    MapReader r(*re, diags, "robot base_station reel");
+    st.motor.present = false;
+    readIf(r.number("inertia_kgm2", Need::Required, Range::positive()), st.motor.inertia_kgm2);
+    readIf(r.number("coulomb_nm", Need::Required, Range::nonNegative()), st.motor.coulomb_nm);
+    readIf(r.number("viscous_nmspr", Need::Required, Range::nonNegative()), st.motor.viscous_nmspr);
+    r.finish();
+  }
   if (const Node* sp = m.node("spool")) {
     MapReader r(*sp, diags, "robot base_station spool");
     readIf(r.quantity("hub_radius", dim::length(), Need::Optional, Range::positive()), st.spool.hub_radius_m);
@@ -172,6 +184,7 @@ std::optional<RobotConfig> compileRobot(const Node& root, const std::string& sou
   }
   if (const Node* n = r.node("actuators")) {
     MapReader m(*n, diags, "robot actuators");
+    if (const auto count = m.integer("count", Need::Optional, 0, 3)) b.actuator_count = static_cast<int>(*count);
     readIf(m.quantity("radius", dim::length(), Need::Optional, Range::positive()), b.actuator_radius_m);
     const std::optional<double> areal = m.number("wall_areal_density_kgpm2", Need::Optional, Range::nonNegative());
     explicit_act_areal = areal.has_value();

@@ -18,7 +18,7 @@ const Dimension& angle() {
   return d;
 }
 const Dimension& pressure() {
-  static const Dimension d{"Pa", {{"pa", 1.0}, {"kpa", 1000.0}, {"mpa", 1e6}, {"gpa", 1e9}}};
+  static const Dimension d{"Pa", {{"pa", 1.0}, {"kpa", 1000.0}, {"mpa", 1e6}, {"gpa", 1e9}, {"psi", 6894.757293168361}}};
   return d;
 }
 const Dimension& time() {

@@ -37,7 +37,7 @@ struct Dimension {
 namespace dim {
 const Dimension& length();        // m, cm, mm
 const Dimension& angle();         // rad, deg
-const Dimension& pressure();      // pa, kpa, mpa, gpa
+const Dimension& pressure();      // pa, kpa, mpa, gpa, psi
 const Dimension& time();          // s, ms
 const Dimension& mass();          // kg, g
 const Dimension& speed();         // mps

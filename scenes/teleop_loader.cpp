@@ -9,6 +9,7 @@
 #include <numbers>
 
 #include "controller/joystick.h"
+#include "scenes/csv_rows.h"
 #include "scenes/schema.h"
 #include "scenes/text_file.h"
 #include "scenes/yaml_document.h"
@@ -135,32 +136,8 @@ LoadResult<RecordedLog> parseRecordedLog(const std::string& name, const std::str
   bool have_header = false;
   std::size_t field_count = 0;
   int line_no = 0;
-  std::size_t pos = 0;
-  while (pos < text.size() && diags.size() < kMaxErrors) {
-    std::size_t end = text.find('\n', pos);
-    if (end == std::string::npos) end = text.size();
-    std::string_view line(text.data() + pos, end - pos);
-    pos = end + 1;
-    ++line_no;
-    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-    const std::size_t first = line.find_first_not_of(" \t");
-    if (first == std::string_view::npos || line[first] == '#') continue;
-
-    // Split into trimmed fields, remembering each field's 1-based column.
-    std::vector<std::pair<std::string_view, int>> fields;
-    std::size_t start = 0;
-    while (true) {
-      const std::size_t comma = line.find(',', start);
-      std::string_view f = line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start);
-      std::size_t lead = f.find_first_not_of(" \t");
-      if (lead == std::string_view::npos) lead = f.size();
-      f.remove_prefix(lead);
-      while (!f.empty() && (f.back() == ' ' || f.back() == '\t')) f.remove_suffix(1);
-      fields.emplace_back(f, static_cast<int>(start + lead) + 1);
-      if (comma == std::string_view::npos) break;
-      start = comma + 1;
-    }
-
+  forEachCsvRow(text, [&](int row_line, const std::vector<CsvField>& fields) {
+    line_no = row_line;
     if (!have_header) {
       have_header = true;
       field_count = fields.size();
@@ -168,33 +145,35 @@ LoadResult<RecordedLog> parseRecordedLog(const std::string& name, const std::str
       for (std::size_t i = 0; i < fields.size(); ++i) {
         bool known = false;
         for (std::size_t c = 0; c < kColumns.size(); ++c) {
-          if (fields[i].first != kColumns[c]) continue;
+          if (fields[i].text != kColumns[c]) continue;
           known = true;
           if (column_of[c] >= 0) {
-            diags.error({name, line_no, fields[i].second}, "duplicate column '" + std::string(fields[i].first) + "'");
+            diags.error({name, line_no, fields[i].col}, "duplicate column '" + std::string(fields[i].text) + "'");
           }
           column_of[c] = static_cast<int>(i);
         }
         if (!known) {
-          diags.error({name, line_no, fields[i].second},
-                      "unknown column '" + std::string(fields[i].first) +
+          diags.error({name, line_no, fields[i].col},
+                      "unknown column '" + std::string(fields[i].text) +
                           "' (a log has t_s, r_p, r_m, d, q_w, q_x, q_y, q_z, estop)");
         }
       }
       for (std::size_t c = 0; c < kColumns.size(); ++c) {
         if (column_of[c] < 0) diags.error({name, line_no, 1}, std::string("missing column '") + kColumns[c] + "'");
       }
-      if (!diags.empty()) break;
-      continue;
+      return diags.empty();
     }
 
     if (fields.size() != field_count) {
       diags.error({name, line_no, 1}, "row has " + std::to_string(fields.size()) + " fields, the header " +
                                           std::to_string(field_count));
-      continue;
+      return diags.size() < kMaxErrors;
     }
     const std::size_t before = diags.size();
-    const auto field = [&](std::size_t c) { return fields[static_cast<std::size_t>(column_of[c])]; };
+    const auto field = [&](std::size_t c) {
+      const CsvField& f = fields[static_cast<std::size_t>(column_of[c])];
+      return std::pair<std::string_view, int>(f.text, f.col);
+    };
     const auto number = [&](std::size_t c) {
       const auto [f, col] = field(c);
       const std::optional<double> v = parseNumber(f);
@@ -228,7 +207,7 @@ LoadResult<RecordedLog> parseRecordedLog(const std::string& name, const std::str
     s.q_y = number(6);
     s.q_z = number(7);
     s.estop = integer(8, 0, 1) != 0;
-    if (diags.size() != before) continue;
+    if (diags.size() != before) return diags.size() < kMaxErrors;
     if (s.t_s < 0.0) diags.error({name, line_no, field(0).second}, "t_s: must be >= 0, got " + num(s.t_s));
     if (!log.samples.empty() && !(s.t_s > log.samples.back().t_s)) {
       diags.error({name, line_no, field(0).second}, "t_s: " + num(s.t_s) + " must be later than the previous row's " +
@@ -239,7 +218,8 @@ LoadResult<RecordedLog> parseRecordedLog(const std::string& name, const std::str
       diags.error({name, line_no, field(4).second}, "q_w..q_z: quaternion norm must be 1, got " + num(norm));
     }
     log.samples.push_back(s);
-  }
+    return diags.size() < kMaxErrors;
+  });
   if (!have_header && diags.empty()) diags.error({name, 1, 1}, "log has no header row");
   if (have_header && log.samples.empty() && diags.empty()) diags.error({name, line_no, 1}, "log has no data rows");
   if (!diags.empty()) return LoadResult<RecordedLog>::failure(diags.take());

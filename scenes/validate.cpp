@@ -1,6 +1,11 @@
 #include "scenes/validate.h"
 
+#include <algorithm>
+
 #include "scenes/batch.h"
+#include "scenes/csv_rows.h"
+#include "scenes/fit_file.h"
+#include "scenes/measured_log.h"
 #include "scenes/robot.h"
 #include "scenes/scene_loader.h"
 #include "scenes/teleop_loader.h"
@@ -17,6 +22,8 @@ const char* fileKindName(FileKind k) {
     case FileKind::TeleopLog: return "teleop log";
     case FileKind::Cases: return "cases";
     case FileKind::Sweep: return "sweep";
+    case FileKind::Fit: return "fit";
+    case FileKind::MeasuredLog: return "measured-input log";
     case FileKind::Unknown: return "unknown";
   }
   return "?";
@@ -36,8 +43,9 @@ FileKind kindFromTree(const Node& root, Diagnostics& diags) {
       if (k->text == "teleop") return FileKind::Teleop;
       if (k->text == "cases") return FileKind::Cases;
       if (k->text == "sweep") return FileKind::Sweep;
+      if (k->text == "fit") return FileKind::Fit;
     }
-    diags.error(k->mark, "'kind' must be one of scene, robot, teleop, cases, sweep; got '" + k->text + "'");
+    diags.error(k->mark, "'kind' must be one of scene, robot, teleop, cases, sweep, fit; got '" + k->text + "'");
     return FileKind::Unknown;
   }
   if (root.find("obstacles") != nullptr || root.find("ground") != nullptr) return FileKind::Scene;
@@ -49,6 +57,16 @@ FileKind kindFromTree(const Node& root, Diagnostics& diags) {
   return FileKind::Unknown;
 }
 
+// A CSV whose header names a body pressure column is a measured-input log.
+bool isMeasuredLogText(const std::string& text) {
+  bool measured = false;
+  forEachCsvRow(text, [&](int, const std::vector<CsvField>& fields) {
+    measured = std::any_of(fields.begin(), fields.end(), [](const CsvField& f) { return f.text.rfind("p_body", 0) == 0; });
+    return false;
+  });
+  return measured;
+}
+
 }  // namespace
 
 ValidationReport validateFile(const std::string& path) {
@@ -56,6 +74,11 @@ ValidationReport validateFile(const std::string& path) {
   LoadResult<std::string> text = readTextFile(path);
   if (!text.ok()) {
     report.diagnostics = std::move(text.diagnostics);
+    return report;
+  }
+  if (isMeasuredLogText(*text.value)) {
+    report.kind = FileKind::MeasuredLog;
+    report.diagnostics = parseMeasuredLog(path, *text.value).diagnostics;
     return report;
   }
   if (detectTeleopFormat(path, *text.value) == TeleopFormat::Log) {
@@ -76,6 +99,8 @@ ValidationReport validateFile(const std::string& path) {
     case FileKind::Teleop: report.diagnostics = loadTeleop(path).diagnostics; break;
     case FileKind::Cases: report.diagnostics = loadCaseFile(path).diagnostics; break;
     case FileKind::Sweep: report.diagnostics = loadSweepFile(path).diagnostics; break;
+    case FileKind::Fit: report.diagnostics = loadFitFile(path).diagnostics; break;
+    case FileKind::MeasuredLog:
     case FileKind::TeleopLog:
     case FileKind::Unknown: report.diagnostics = diags.take(); break;
   }

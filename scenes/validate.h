@@ -2,8 +2,9 @@
 // loads it fully (scene with its robot, teleop and meshes; cases and sweeps
 // with every scene they name), returning every problem found.
 //
-// Kind detection: `.csv` = recorded teleop log; a YAML file's top-level
-// `kind:` (scene | robot | teleop | cases | sweep); without `kind`, the
+// Kind detection: a CSV whose header has a `p_body_<unit>` column =
+// measured-input log; `.csv` = recorded teleop log; a YAML file's top-level
+// `kind:` (scene | robot | teleop | cases | sweep | fit); without `kind`, the
 // distinctive top-level key (obstacles/ground -> scene, preset -> robot,
 // keyframes -> teleop, cases -> cases, grid/runs -> sweep).
 #pragma once
@@ -15,7 +16,7 @@
 
 namespace vine::scenes {
 
-enum class FileKind { Scene, Robot, Teleop, TeleopLog, Cases, Sweep, Unknown };
+enum class FileKind { Scene, Robot, Teleop, TeleopLog, Cases, Sweep, Fit, MeasuredLog, Unknown };
 const char* fileKindName(FileKind k);
 
 struct ValidationReport {

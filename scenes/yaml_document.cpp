@@ -15,6 +15,7 @@
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <map>
 #include <sstream>
 #include <vector>
@@ -202,6 +203,44 @@ LoadResult<Node> parseYamlFile(const std::string& path) {
   LoadResult<std::string> text = readTextFile(path);
   if (!text.ok()) return LoadResult<Node>::failure(std::move(text.diagnostics));
   return parseYamlText(path, *text.value);
+}
+
+
+namespace {
+
+void emitNode(YAML::Emitter& out, const Node& n) {
+  switch (n.kind) {
+    case Node::Kind::Null: out << YAML::Null; break;
+    case Node::Kind::Scalar:
+      if (n.quoted) out << YAML::DoubleQuoted;
+      out << n.text;
+      break;
+    case Node::Kind::Sequence: {
+      // Lists of scalars (positions, angles) stay on one line, as the shipped files write them.
+      const bool flat = std::all_of(n.items.begin(), n.items.end(), [](const Node& i) { return i.isScalar(); });
+      if (flat) out << YAML::Flow;
+      out << YAML::BeginSeq;
+      for (const Node& i : n.items) emitNode(out, i);
+      out << YAML::EndSeq;
+      break;
+    }
+    case Node::Kind::Map:
+      out << YAML::BeginMap;
+      for (const MapEntry& e : n.entries) {
+        out << YAML::Key << e.key << YAML::Value;
+        emitNode(out, e.value);
+      }
+      out << YAML::EndMap;
+      break;
+  }
+}
+
+}  // namespace
+
+std::string emitYaml(const Node& root) {
+  YAML::Emitter out;
+  emitNode(out, root);
+  return std::string(out.c_str()) + "\n";
 }
 
 }  // namespace vine::scenes

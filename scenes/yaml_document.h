@@ -19,4 +19,9 @@ LoadResult<Node> parseYamlFile(const std::string& path);
 // Parses text already in memory; `name` is the file name used in marks.
 LoadResult<Node> parseYamlText(const std::string& name, const std::string& text);
 
+// Writes a tree back as YAML text (block maps, scalar lists in flow style;
+// scalars as their source text, quoted ones double-quoted), so that
+// parseYamlText reads the same tree back. Comments are not kept.
+std::string emitYaml(const Node& root);
+
 }  // namespace vine::scenes

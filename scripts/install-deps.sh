@@ -17,6 +17,7 @@ packages=(
   libpng-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev nlohmann-json3-dev libfmt-dev
+  libceres-dev                         # Ceres Solver: vinesim fit (docs/design/fit.md)
   gnuplot-nox                          # figures: plots of a run (scripts/plot_trajectory.sh), vinesim bench
   python3-jsonschema                   # test: vinesim bench --json against docs/bench_report.schema.json
   slurm-wlm munge                      # one-node Slurm for ctest batch.slurm_job_array (docs/batch.md)

@@ -8,7 +8,7 @@ function(vinesim_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endfunction()
 
-foreach(group controller body_model body_sim base_station scenes sim cli scenario batch python fuzz soak)
+foreach(group controller body_model body_sim base_station scenes sim cli scenario batch fit python fuzz soak)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${group}/CMakeLists.txt)
     add_subdirectory(${group})
   endif()

@@ -40,6 +40,23 @@ TailLoad BaseStationPlant::tailLoad(const StateVector& x, const PlantInputs& in)
   return {std::max(0.0, x[kLength]), std::abs(in.turning_angle_rad), std::max(0.0, in.tip_contact_n)};
 }
 
+double BaseStationPlant::driveTorque(const PlantInputs& in, double omega_radps) const {
+  switch (in.prescribed.drive) {
+    case SpoolDrive::kCommand:
+      return params_.motor.present ? motorTorque(params_.motor, in.motor_u_v, omega_radps) : 0.0;
+    case SpoolDrive::kVoltage:
+      return params_.motor.present ? motorTorque(params_.motor, in.prescribed.motor_u_v, omega_radps) : 0.0;
+    case SpoolDrive::kSpeed:
+      return params_.motor.inertia_kgm2 / kSpoolServoTimeConstantS * (in.prescribed.spool_speed_radps - omega_radps);
+    case SpoolDrive::kFree: return 0.0;
+  }
+  return 0.0;
+}
+
+double BaseStationPlant::setpointCommand(const PlantInputs& in, int v) const {
+  return v == 0 || v <= params_.robot.actuator_count ? in.p_cmd_pa[static_cast<std::size_t>(v)] : 0.0;
+}
+
 double BaseStationPlant::stuckTension(const StateVector& x, const PlantInputs& in) const {
   // Taut and stuck: the fold holds any base tension between the growth and inversion thresholds;
   // the spool's static friction takes up the rest of the motor torque.
@@ -48,7 +65,7 @@ double BaseStationPlant::stuckTension(const StateVector& x, const PlantInputs& i
   const double r_s = spoolRadius(params_.spool, x[kPaidOut]);
   const double lo = in.tip_blocked ? 0.0 : std::max(0.0, growthBaseTension(params_, p, load, 0.0));
   const double hi = inversionBaseTension(params_, p, load, 0.0);
-  return std::clamp(motorTorque(params_.motor, in.motor_u_v, 0.0) / r_s, lo, hi);
+  return std::clamp(driveTorque(in, 0.0) / r_s, lo, hi);
 }
 
 BaseStationPlant::Kinematics BaseStationPlant::kinematics(const StateVector& x, const PlantInputs& in,
@@ -58,7 +75,7 @@ BaseStationPlant::Kinematics BaseStationPlant::kinematics(const StateVector& x, 
   const double p = x[kVolume0];
   const double omega = x[kSpoolSpeed];
   k.r_s = spoolRadius(params_.spool, x[kPaidOut]);
-  k.motor_torque = motorTorque(params_.motor, in.motor_u_v, omega);
+  k.motor_torque = driveTorque(in, omega);
   if (mode.taut) {
     if (mode.motion == 0) {
       k.tension = stuckTension(x, in);
@@ -105,6 +122,7 @@ BaseStationPlant::Flows BaseStationPlant::flows(const StateVector& x, const Plan
       exhaust = orificeMassFlow(params_.vent, gas, p_node_abs, patm);
     }
     const TubeParams& tube = k == 0 ? params_.body_tube : params_.actuator_tube;
+    if (in.prescribed.pressure[static_cast<std::size_t>(k)]) continue;  // the measured pressure stands in for them
     f.fill[k] = fill;
     f.tube[k] = tubeMassFlow(tube, gas, p_node_abs, p_vol_abs);
     f.node_net[k] = fill - exhaust - f.tube[k];
@@ -129,7 +147,7 @@ void BaseStationPlant::derivatives(const StateVector& x, const PlantInputs& in, 
   dx[kTank] = rt * (f.compressor - fill_total) / tank_volume_m3_;
   for (int v = 0; v < kVolumes; ++v) {
     dx[kNode0 + v] = rt * f.node_net[v] / node_volume_m3_[v];
-    dx[kSetpoint0 + v] = (in.p_cmd_pa[v] - x[kSetpoint0 + v]) / params_.regulator.time_constant_s;
+    dx[kSetpoint0 + v] = (setpointCommand(in, v) - x[kSetpoint0 + v]) / params_.regulator.time_constant_s;
   }
   // Isothermal volumes: d(p V)/dt = R T m'  =>  p' = (R T m' - p_abs dV/dL L') / (V + p_abs dV/dp).
   const double p_body_abs = x[kVolume0] + patm;
@@ -139,6 +157,11 @@ void BaseStationPlant::derivatives(const StateVector& x, const PlantInputs& in, 
     const double p_abs = x[kVolume0 + v] + patm;
     const ActuatorVolume av = actuatorVolume(params_, length, x[kVolume0 + v]);
     dx[kVolume0 + v] = (rt * f.tube[v] - p_abs * av.dv_dl_m2 * k.growth_speed) / (av.volume_m3 + p_abs * av.dv_dp_m3ppa);
+  }
+  for (int v = 0; v < kVolumes; ++v) {
+    if (!in.prescribed.pressure[static_cast<std::size_t>(v)]) continue;
+    dx[kVolume0 + v] = in.prescribed.p_rate_papps[static_cast<std::size_t>(v)];
+    dx[kNode0 + v] = dx[kVolume0 + v];
   }
   dx[kLength] = k.growth_speed;
   const bool spool_moving = mode.motion != 0;
@@ -164,7 +187,7 @@ void BaseStationPlant::rootFunctions(const StateVector& x, const PlantInputs& in
       g[2] = growthBaseTension(params_, x[kVolume0], tailLoad(x, in), -0.5 * r_s * x[kSpoolSpeed]);
     }
   } else {
-    const double tau0 = motorTorque(m, in.motor_u_v, 0.0);
+    const double tau0 = driveTorque(in, 0.0);
     double lo = 0.0;
     double hi = 0.0;
     if (mode.taut) {
@@ -199,7 +222,7 @@ bool BaseStationPlant::updateMode(StateVector& x, const PlantInputs& in, PlantMo
     const double p = x[kVolume0];
     const double r_s = spoolRadius(params_.spool, x[kPaidOut]);
     const double omega = x[kSpoolSpeed];
-    const double tau0 = motorTorque(m, in.motor_u_v, 0.0);
+    const double tau0 = driveTorque(in, 0.0);
     auto stop = [&]() {
       mode.motion = 0;
       x[kSpoolSpeed] = 0.0;

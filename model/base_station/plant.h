@@ -36,6 +36,31 @@ enum StateIndex : int {
 };
 using StateVector = std::array<double, kStateSize>;
 
+// How the spool is driven: by the motor at the controller's voltage
+// (PlantInputs::motor_u_v) or at a replayed one, held at a replayed speed by
+// an ideal speed servo (a rig that logs its spool speed), or by nothing (a
+// free reel: only its inertia and friction act). A robot without a motor
+// (MotorParams::present false) gets no torque from either voltage.
+enum class SpoolDrive { kCommand, kVoltage, kSpeed, kFree };
+
+// Measured inputs replayed in place of the regulators and the motor over one
+// step (vinesim run --inputs): a prescribed volume's pressure is p_start_pa
+// at the step start (the integrator projects the state onto it) and changes
+// at p_rate_papps across the step, whatever its regulator and supply tube
+// would do; its regulator outlet follows it, and the two pass no air.
+struct Prescription {
+  std::array<bool, 4> pressure{};        // body, act1..3: prescribed
+  std::array<double, 4> p_start_pa{};    // gauge, at the step start
+  std::array<double, 4> p_rate_papps{};  // slope over the step [Pa/s]
+  SpoolDrive drive = SpoolDrive::kCommand;
+  double motor_u_v = 0.0;                // kVoltage: the motor voltage [V] (+ = retraction)
+  double spool_speed_radps = 0.0;        // kSpeed: the servo's target (+ = retraction)
+};
+
+// The speed servo of SpoolDrive::kSpeed: torque = inertia / kSpoolServoTimeConstantS x speed error,
+// so the spool follows its target within 0.2 ms, and a load torque M shifts it by M x 0.2 ms / inertia.
+inline constexpr double kSpoolServoTimeConstantS = 2e-4;
+
 struct PlantInputs {
   std::array<double, 4> p_cmd_pa{};  // regulator set-points, gauge: body, act1..3
   double motor_u_v = 0.0;            // motor voltage (+ = retraction)
@@ -44,6 +69,7 @@ struct PlantInputs {
   double tip_contact_n = 0.0;        // obstacle force opposing the tip [N]
   bool tip_blocked = false;          // the tip cannot advance
   double curvature_per_m = 0.0;      // body mean curvature (for the retraction buckling check)
+  Prescription prescribed;           // replayed measured inputs (none by default)
 };
 
 struct PlantMode {
@@ -113,6 +139,10 @@ class BaseStationPlant {
   Flows flows(const StateVector& x, const PlantInputs& in, const PlantMode& mode) const;
   Kinematics kinematics(const StateVector& x, const PlantInputs& in, const PlantMode& mode) const;
   TailLoad tailLoad(const StateVector& x, const PlantInputs& in) const;
+  // Torque on the spool from its drive at speed omega (motor, servo or none), before friction.
+  double driveTorque(const PlantInputs& in, double omega_radps) const;
+  // Regulator set-point of volume v: the command, or gauge 0 for an actuator the robot does not have.
+  double setpointCommand(const PlantInputs& in, int v) const;
   double stuckTension(const StateVector& x, const PlantInputs& in) const;
 
   BaseStationParams params_;

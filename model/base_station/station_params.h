@@ -58,6 +58,9 @@ struct MotorParams {
   double inertia_kgm2;        // spool + N^2 rotor inertia, spool side [kg m^2]
   bool fast_decay_driver;     // true: L298-type fast-decay PWM with negligible inductance (see motor_spool.h)
   int encoder_counts_per_motor_rev;  // after quadrature decoding [count]
+  // false: no motor, a passive reel: no drive torque; friction and inertia above are the reel's own,
+  // the encoder reads the reel.
+  bool present = true;
 };
 
 struct SpoolParams {

@@ -6,6 +6,7 @@
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <stdexcept>
 #include <string>
@@ -269,6 +270,30 @@ void BaseStation::setCommands(const std::array<double, 4>& p_cmd_pa, double moto
     impl_->inputs.solenoid_energised = solenoid_energised;
     impl_->reinit();
   }
+}
+
+void BaseStation::prescribe(const bs::Prescription& prescription) {
+  // The prescribed pressure is a linear ramp across each step, integrated exactly up to round-off; a
+  // mismatch at the next step's start above this is a real jump of the input (a new log, a kink held
+  // under CVODE's error control is not), and the state is moved onto it.
+  constexpr double kProjectionTolerancePa = 1e-3;
+  Impl& m = *impl_;
+  bool moved = m.inputs.prescribed.drive != prescription.drive;
+  for (std::size_t v = 0; v < 4; ++v) {
+    if (!prescription.pressure[v]) continue;
+    const double p = prescription.p_start_pa[v];
+    const int vol = bs::kVolume0 + static_cast<int>(v);
+    const int node = bs::kNode0 + static_cast<int>(v);
+    if (std::abs(m.x[vol] - p) > kProjectionTolerancePa || std::abs(m.x[node] - p) > kProjectionTolerancePa) {
+      m.x[vol] = p;
+      m.x[node] = p;
+      moved = true;
+    }
+  }
+  m.inputs.prescribed = prescription;
+  if (!moved) return;
+  m.reinit();
+  m.refreshState();
 }
 
 void BaseStation::advance(double t_next_s, const BodyFeedback& fb) {

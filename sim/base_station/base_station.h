@@ -103,6 +103,10 @@ class BaseStation {
 
   // solenoid_energised = false is the e-stop / power loss: supply cut, all four volumes vented.
   void setCommands(const std::array<double, 4>& p_cmd_pa, double motor_u_v, bool solenoid_energised);
+  // Measured inputs replayed from the next advance() on (model/base_station/plant.h Prescription),
+  // held until the next call; a default Prescription hands everything back. Prescribed volumes are
+  // moved onto p_start_pa now (a CVODE restart when that moves them by more than 1 mPa).
+  void prescribe(const model::base_station::Prescription& prescription);
   // Integrate to t_next_s (> current time). Throws std::runtime_error if CVODE fails.
   void advance(double t_next_s, const BodyFeedback& feedback);
 

@@ -13,9 +13,9 @@
 #include <string_view>
 
 #include "scenes/diagnostic.h"
+#include "sim/cli/gnuplot.h"
 #include "sim/cli/run_command.h"
 #include "sim/render/png_writer.h"
-#include "sim/render/video.h"
 #include "sim/run/bench_report.h"
 #include "sim/run/bench_run.h"
 #include "sim/run/summary.h"
@@ -150,31 +150,16 @@ std::vector<PlotGroup> plotGroups() {
            false}};
 }
 
-std::string quoted(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("''") : std::string(1, c);
-  return out + "'";
-}
 
 // Draws the cost over time with gnuplot; a warning (not an error) when gnuplot is missing or fails.
 void drawPlot(const sim::BenchSummary& s, const std::string& scene_name, double h_s, std::size_t repeats,
               const std::string& png) {
-  const char* path = std::getenv("PATH");
-  if (!render::findOnPath("gnuplot", path != nullptr ? path : "")) {
-    fmt::print(stderr, "vinesim: warning: gnuplot not found on PATH: install gnuplot-nox to draw {}\n", png);
-    return;
-  }
-  FILE* gp = ::popen("gnuplot", "w");
-  if (gp == nullptr) {
-    fmt::print(stderr, "vinesim: warning: cannot start gnuplot: {} not drawn\n", png);
-    return;
-  }
   const auto groups = plotGroups();
   std::string script;
   script += "set terminal pngcairo size 1000,600 font 'DejaVu Sans,11' noenhanced\n";
-  script += "set output " + quoted(png) + "\n";
+  script += "set output " + gnuplotQuoted(png) + "\n";
   script += "set title " +
-            quoted(fmt::format("{}: cost per simulated second ({} repeat{}, h = {:g} ms)", scene_name, repeats,
+            gnuplotQuoted(fmt::format("{}: cost per simulated second ({} repeat{}, h = {:g} ms)", scene_name, repeats,
                                repeats == 1 ? "" : "s", 1e3 * h_s)) +
             "\n";
   script += "set xlabel 'simulated time [s]'\nset ylabel 'wall s per simulated s'\n";
@@ -201,18 +186,12 @@ void drawPlot(const sim::BenchSummary& s, const std::string& scene_name, double 
   script += "EOD\nplot ";
   const std::size_t n = groups.size();
   for (std::size_t i = n; i >= 1; --i) {
-    script += fmt::format("$cost using 1:{}:2 with boxes title {}, ", i + 2, quoted(groups[i - 1].title));
+    script += fmt::format("$cost using 1:{}:2 with boxes title {}, ", i + 2, gnuplotQuoted(groups[i - 1].title));
   }
   script += fmt::format("$cost using 1:{} with linespoints lc 'black' pt 7 ps 0.4 title 'measured step', ", n + 3);
   script += fmt::format("$cost using 1:{} axes x1y2 with lines lw 2 dt 2 title 'active links', ", n + 4);
   script += fmt::format("$cost using 1:{} axes x1y2 with lines lw 2 dt 3 title 'frozen links'\n", n + 5);
-  std::fwrite(script.data(), 1, script.size(), gp);
-  const int status = ::pclose(gp);
-  if (status != 0) {
-    fmt::print(stderr, "vinesim: warning: gnuplot failed (status {}): {} not drawn\n", status, png);
-    return;
-  }
-  fmt::print("plot: {}\n", png);
+  if (runGnuplot(script, png)) fmt::print("plot: {}\n", png);
 }
 
 }  // namespace

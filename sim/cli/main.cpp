@@ -4,6 +4,7 @@
 #include "scenes/build_info.h"
 #include "sim/cli/bench_command.h"
 #include "sim/cli/demo_controller.h"
+#include "sim/cli/fit_command.h"
 #include "sim/cli/regress_command.h"
 #include "sim/cli/render_command.h"
 #include "sim/cli/run_command.h"
@@ -53,6 +54,10 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--out", run.out_dir, "Output directory (default: out/<scene name>)");
   run_cmd->add_option("--set", run.sets, "Override a scalar: PATH=VALUE (repeatable)");
   run_cmd->add_option("--record", run.record, "Write the controller's raw readings as a replayable CSV log");
+  run_cmd->add_option("--inputs", run.inputs,
+                      "Measured-input log (CSV: t_s, p_body_kpa, [p_act1..3_kpa], [motor_u_v | motor_omega_radps]): "
+                      "prescribed pressures and spool drive instead of the regulators and motor (default duration: "
+                      "the log's)");
   run_cmd->add_flag("--quiet", run.quiet, "No progress bar and no table");
   run_cmd->add_flag("--render", run.render,
                     "Keep states for figures (DIR/render_states.bin, for `render --run DIR`), draw DIR/overview.png");
@@ -137,6 +142,14 @@ int main(int argc, char** argv) {
       ->expected(2);
   bench_cmd->add_flag("--quiet", bench.quiet, "No progress line");
 
+  vine::cli::FitOptions fit;
+  CLI::App* fit_cmd = app.add_subcommand(
+      "fit", "Fit robot-file parameters to measured logs (Ceres); writes fit.json and a fitted robot file");
+  fit_cmd->add_option("fit", fit.fit, "Fit file (YAML, kind: fit)")->required();
+  fit_cmd->add_option("--out", fit.out_dir, "Output directory (default: out/fit/<fit name>)");
+  fit_cmd->add_option("--jobs", fit.jobs, "Twin runs at once (threads, default 2)")->check(CLI::Range(1U, 1024U));
+  fit_cmd->add_flag("--quiet", fit.quiet, "No progress lines and no table");
+
   vine::cli::DemoOptions demo;
   CLI::App* demo_cmd = app.add_subcommand(
       "demo-controller", "Run the paper's controller in closed loop on the twin (flat floor, scripted operator)");
@@ -164,6 +177,7 @@ int main(int argc, char** argv) {
     if (*sweep_cmd) return vine::cli::sweepRuns(sweep, VINESIM_VERSION);
     if (*render_cmd) return vine::cli::renderScene(render);
     if (*demo_cmd) return vine::cli::runControllerDemo(demo);
+    if (*fit_cmd) return vine::cli::fitCommand(fit, VINESIM_VERSION);
     if (*bench_cmd) {
       if (bench.compare.empty() == bench.scene.empty()) {
         std::fprintf(stderr, "bench:1:1: error: give either a scene or --compare A.json B.json\n");

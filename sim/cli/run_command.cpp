@@ -16,6 +16,7 @@
 #include "scenes/scene_loader.h"
 #include "scenes/validate.h"
 #include "sim/cli/render_command.h"
+#include "sim/run/measured_inputs.h"
 #include "sim/run/render_record.h"
 #include "sim/run/scenario.h"
 #include "sim/run/summary.h"
@@ -132,6 +133,11 @@ int runScene(const RunOptions& options, const std::string& vinesim_version) {
 
   sim::ScenarioSettings settings;
   settings.duration_s = options.duration_s.value_or(0.0);
+  if (!options.inputs.empty()) {
+    settings.inputs = loadInputsForCli(options.inputs, scene);
+    if (!settings.inputs) return kExitBadInput;
+    if (!options.duration_s) settings.duration_s = settings.inputs->t_s.back();
+  }
   const auto scenario = makeScenarioForCli(scene, settings, options.scene);
   if (!scenario) return kExitBadInput;
 
@@ -247,6 +253,24 @@ int runScene(const RunOptions& options, const std::string& vinesim_version) {
     fmt::print("outputs: {}/summary.json, {}\n", out_dir, traj_path);
   }
   return kExitOk;
+}
+
+std::shared_ptr<const scenes::MeasuredLog> loadInputsForCli(const std::string& path, const scenes::Scene& scene) {
+  auto log = scenes::loadMeasuredLog(path);
+  if (!log.ok()) {
+    printDiagnostics(log.diagnostics);
+    return nullptr;
+  }
+  if (const auto problem = sim::checkMeasuredLog(*log.value, scene.robot.station.motor.supply_v,
+                                                     scene.robot.body.actuator_count)) {
+    printDiagnostics({{path, problem->line, problem->col, problem->message}});
+    return nullptr;
+  }
+  if (!(log.value->t_s.back() > 0.0)) {
+    printDiagnostics({{path, log.value->line.back(), 1, "the log ends at t <= 0 s: nothing to replay"}});
+    return nullptr;
+  }
+  return std::make_shared<const scenes::MeasuredLog>(std::move(*log.value));
 }
 
 int validateFiles(const std::vector<std::string>& files) {

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "scenes/measured_log.h"
 #include "scenes/scene.h"
 #include "sim/run/scenario.h"
 
@@ -20,6 +21,7 @@ struct RunOptions {
   std::string out_dir;               // --out ("" = out/<scene name>)
   std::vector<std::string> sets;     // --set PATH=VALUE, in order
   std::string record;                // --record FILE: the raw readings, replayable with --teleop
+  std::string inputs;                // --inputs LOG.csv: measured inputs replayed (scenes/measured_log.h)
   bool quiet = false;
   // --render: also keep states for rendering (DIR/render_states.bin, at
   // render_rate_hz plus each obstacle's pass and the end) and draw
@@ -63,6 +65,10 @@ std::optional<scenes::Scene> loadSceneForCli(const std::string& scene, const std
 std::unique_ptr<sim::Scenario> makeScenarioForCli(const scenes::Scene& scene, const sim::ScenarioSettings& settings,
                                                   const std::string& scene_path);
 int validateFiles(const std::vector<std::string>& files);
+
+// Reads a --inputs log and checks it against the scene's robot; on any
+// problem prints `file:line:col: error:` lines and returns nothing.
+std::shared_ptr<const scenes::MeasuredLog> loadInputsForCli(const std::string& path, const scenes::Scene& scene);
 
 // "[#####.........]": done / total as a bar of 30 characters, for the progress lines on stderr.
 std::string progressBar(double done, double total);

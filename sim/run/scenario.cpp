@@ -8,6 +8,7 @@
 #include <variant>
 
 #include "sim/body/physics_world.h"
+#include "sim/run/measured_inputs.h"
 #include "sim/run/scenario_state.h"
 
 namespace vine::sim {
@@ -95,7 +96,7 @@ Scenario::Scenario(const scenes::Scene& scene, const ScenarioSettings& settings)
       duration_s_(settings.duration_s > 0.0 ? settings.duration_s : scene.duration_s),
       twin_(std::make_unique<Twin>(twinConfig(scene))),
       meshes_(std::make_unique<Meshes>()) {
-  if (!scene.teleop && !settings.external_operator) {
+  if (!scene.teleop && !settings.external_operator && !settings.inputs) {
     throw std::invalid_argument("the scene has no teleop input: give one with --teleop");
   }
   if (!scene.teleop) operator_ = scenes::OperatorState{};
@@ -231,6 +232,10 @@ RunStatus Scenario::step() {
     readings_ = operator_ ? scenes::toControllerInput(*operator_, adc, view) : scene_.teleop->sample(twin_->time(), adc, view);
   });
   try {
+    if (settings_.inputs) {
+      twin_->prescribe(measuredPrescription(*settings_.inputs, twin_->time(),
+                                            static_cast<double>(twin_->steps() + 1) * twin_->physicsStep()));
+    }
     twin_->step(readings_);
   } catch (const std::exception& e) {
     // A failed integration (CVODE gives up on the plant) is a diverged run:

@@ -25,6 +25,7 @@
 #include <string>
 #include <vector>
 
+#include "scenes/measured_log.h"
 #include "scenes/scene.h"
 #include "scenes/scoring.h"
 #include "sim/profile/step_profiler.h"
@@ -43,6 +44,10 @@ struct ScenarioSettings {
   // The caller may drive the operator (setOperator) and the scene needs no
   // teleop; without one the operator's controls start at rest.
   bool external_operator = false;
+  // Measured inputs replayed on the plant (vinesim run --inputs; sim/run/measured_inputs.h): the
+  // channels the log gives bypass the regulators and the motor; the controller runs on as usual for
+  // the rest. A scene without teleop then starts with the operator's controls at rest.
+  std::shared_ptr<const scenes::MeasuredLog> inputs;
 };
 
 enum class RunStatus { Running, Completed, GoalReached, Stalled, Timeout, Estop, Diverged };

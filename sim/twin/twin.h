@@ -83,6 +83,9 @@ class Twin {
   // (command_override.h); an empty override hands every channel back.
   void setCommandOverride(const CommandOverride& command_override) { override_ = command_override; }
   const CommandOverride& commandOverride() const { return override_; }
+  // Measured inputs replayed on the plant from the next step on, bypassing the regulators and the
+  // motor for the channels given (BaseStation::prescribe; vinesim run --inputs).
+  void prescribe(const model::base_station::Prescription& prescription) { station_.prescribe(prescription); }
 
  private:
   BodyFeedback senseBody() const;

@@ -170,3 +170,31 @@ add_test(NAME cli.render_kill_safety
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/kill_safety.sh ${VINESIM} render ${CMAKE_CURRENT_BINARY_DIR}/kill_render
                  ${COURSE} --fps 10 --duration 100 --size 64x36 --quiet)
 set_tests_properties(cli.run_kill_safety cli.render_kill_safety PROPERTIES TIMEOUT 120)
+
+# Measured inputs and vinesim fit (docs/file-formats.md 5a, 5b).
+set(PLAIN_TUBE ${PROJECT_SOURCE_DIR}/examples/plain_tube)
+add_test(NAME cli.run_inputs_writes_trajectory
+         COMMAND sh ${EXPECT} 0 "" ${CMAKE_CURRENT_BINARY_DIR}/inputs_run/trajectory.csv
+                 ${VINESIM} run ${PLAIN_TUBE}/floor.yaml --inputs ${CMAKE_CURRENT_SOURCE_DIR}/data/inputs_short.csv
+                 --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/inputs_run)
+add_test(NAME cli.run_inputs_nan_is_bad_input
+         COMMAND sh ${EXPECT} 2 "=${CMAKE_CURRENT_SOURCE_DIR}/data/inputs_nan.csv:3:5: error: expected a finite number, got 'nan'" ""
+                 ${VINESIM} run ${PLAIN_TUBE}/floor.yaml --inputs ${CMAKE_CURRENT_SOURCE_DIR}/data/inputs_nan.csv
+                 --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/inputs_nan)
+add_test(NAME cli.run_inputs_voltage_beyond_supply_is_bad_input
+         COMMAND sh ${EXPECT} 2 "inputs_over_supply.csv:3:16: error: motor_u_v: 40 V is beyond the motor supply" ""
+                 ${VINESIM} run ${PLAIN_TUBE}/floor.yaml --inputs ${CMAKE_CURRENT_SOURCE_DIR}/data/inputs_over_supply.csv
+                 --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/inputs_over)
+add_test(NAME cli.fit_unknown_parameter_path_is_bad_input
+         COMMAND sh ${EXPECT} 2 "fit_bad_path.yaml:7:.*stiction_nm" ""
+                 ${VINESIM} fit ${CMAKE_CURRENT_SOURCE_DIR}/data/fit_bad_path.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/fit_bad)
+add_test(NAME cli.fit_writes_its_outputs
+         COMMAND sh ${EXPECT} 0 "fit: iteration" ${CMAKE_CURRENT_BINARY_DIR}/fit_short/fit.json
+                 ${VINESIM} fit ${CMAKE_CURRENT_SOURCE_DIR}/data/fit_short.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/fit_short)
+add_test(NAME cli.validate_fit_and_measured_log
+         COMMAND sh ${EXPECT} 0 "" "" ${VINESIM} validate ${PLAIN_TUBE}/fit.yaml ${PLAIN_TUBE}/logs/held_out.csv
+                 ${PLAIN_TUBE}/plain_tube.yaml ${PLAIN_TUBE}/floor.yaml)
+add_test(NAME cli.run_inputs_pressure_of_an_absent_actuator_is_bad_input
+         COMMAND sh ${EXPECT} 2 "inputs_absent_actuator.csv:1:16: error: p_act1_kpa: the robot has 0 actuators" ""
+                 ${VINESIM} run ${PLAIN_TUBE}/floor.yaml --inputs ${CMAKE_CURRENT_SOURCE_DIR}/data/inputs_absent_actuator.csv
+                 --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/inputs_absent)
