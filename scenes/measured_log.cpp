@@ -1,6 +1,7 @@
 #include "scenes/measured_log.h"
 
 #include <algorithm>
+#include <cmath>
 #include <numbers>
 
 #include "scenes/csv_rows.h"
@@ -185,6 +186,7 @@ LoadResult<MeasuredLog> parseMeasuredLog(const std::string& name, const std::str
         continue;
       }
       row[i] = *v * targets[i].second;
+      if (!std::isfinite(row[i])) diags.error({name, line, f.col}, "'" + std::string(f.text) + "' overflows in SI units");
     }
     if (diags.size() != before) return diags.size() < kMaxErrors;
     for (std::size_t i = 0; i < fields.size(); ++i) {
@@ -192,6 +194,7 @@ LoadResult<MeasuredLog> parseMeasuredLog(const std::string& name, const std::str
     }
     const std::vector<double>& t = time->values;
     const int t_col = fields[t_index].col;
+    if (t.back() < 0.0) diags.error({name, line, t_col}, "time " + num(t.back()) + " s must be >= 0");
     if (t.size() >= 2 && !(t.back() > t[t.size() - 2])) {
       diags.error({name, line, t_col}, "time " + num(t.back()) + " s must be later than the previous row's " +
                                            num(t[t.size() - 2]) + " s");
@@ -221,7 +224,7 @@ double valueAt(const MeasuredLog& log, const MeasuredChannel& channel, double t_
   const std::size_t hi = static_cast<std::size_t>(std::upper_bound(t.begin(), t.end(), t_s) - t.begin());
   const std::size_t lo = hi - 1;
   const double w = (t_s - t[lo]) / (t[hi] - t[lo]);
-  return v[lo] + w * (v[hi] - v[lo]);
+  return (1.0 - w) * v[lo] + w * v[hi];  // no overflow of v[hi] - v[lo] for values near the double range
 }
 
 }  // namespace vine::scenes

@@ -3,7 +3,7 @@
 # UndefinedBehaviorSanitizer, one after the other (docs/design/reliability.md, "Fuzzing").
 #   bash scripts/fuzz.sh [RUNS] [HARNESS...]
 # RUNS executions per harness (default 1000000); HARNESS among scene robot
-# teleop log cases sweep set mesh (default: all). Installs clang and
+# teleop log measured cases sweep set mesh (default: all). Installs clang and
 # libFuzzer if missing (install-deps.sh --fuzz), builds into build-fuzz/
 # with clang, seeds build-fuzz/corpus/NAME from tests/fuzz/seeds/NAME.txt,
 # and runs each harness with a 1 s hang limit and a 2 GB memory limit.
@@ -17,7 +17,7 @@ cd "$root"
 runs=${1:-1000000}
 shift || true
 harnesses=("$@")
-[ ${#harnesses[@]} -gt 0 ] || harnesses=(scene robot teleop log cases sweep set mesh)
+[ ${#harnesses[@]} -gt 0 ] || harnesses=(scene robot teleop log measured cases sweep set mesh)
 
 bash scripts/install-deps.sh --fuzz
 CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVINESIM_FUZZ=ON -DVINESIM_SANITIZE=ON \

@@ -7,7 +7,7 @@
 #  * With -DVINESIM_FUZZ=ON (clang): the harness linked into libFuzzer as
 #    fuzz_NAME; scripts/fuzz.sh builds these under ASan + UBSan and runs
 #    each for N executions.
-set(VINESIM_FUZZ_HARNESSES scene robot teleop log cases sweep set mesh)
+set(VINESIM_FUZZ_HARNESSES scene robot teleop log measured cases sweep set mesh)
 
 add_library(fuzz_smoke_driver OBJECT smoke_driver.cpp)
 target_link_libraries(fuzz_smoke_driver PRIVATE vinesim::options)
