@@ -56,7 +56,6 @@ struct FitSpec {
   std::vector<FitParameter> parameters;
   std::vector<FitLog> logs;  // at least one fitted
   int max_iterations = 30;
-  double duration_s = 0.0;  // 0: each log's own end
 };
 
 // The `--set` overrides that put the parameters at `values` (same order as

@@ -57,6 +57,7 @@ nlohmann::ordered_json fitJson(const scenes::FitSpec& spec, const sim::FitResult
   j["termination"] = r.termination;
   j["iterations"] = r.iterations;
   j["runs"] = r.runs;
+  j["runs_uncertainty"] = r.runs_uncertainty;
   j["wall_time_s"] = wall_s;
   j["initial_cost"] = r.initial_cost;
   j["cost"] = r.final_cost;

@@ -3,7 +3,7 @@
 #include <ceres/ceres.h>
 
 #include <Eigen/SVD>
-#include <atomic>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -216,13 +216,44 @@ FitResult fitParameters(const scenes::FitSpec& spec, const FitOptions& options) 
   r.termination = summary.message;
   r.residual_count = cost->num_residuals();
 
-  // Jacobian at the optimum (its runs are cached when Ceres evaluated it there).
+  // The Jacobian for the uncertainty: central differences at the optimum (second order, so the
+  // estimate does not lean on the step Ceres's forward differences happened to take), from runs of its own.
   const int n = r.residual_count;
   std::vector<double> res(static_cast<std::size_t>(n));
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> jac(n, static_cast<Eigen::Index>(p));
-  const double* params[] = {x.data()};
-  double* jacs[] = {jac.data()};
-  if (!cost->Evaluate(params, res.data(), jacs)) throw std::runtime_error("a run failed at the fitted values");
+  {
+    LogRunner fresh(spec, fitted, std::max(1U, options.jobs));
+    std::vector<std::vector<double>> points{x};
+    std::vector<double> steps(p);
+    for (std::size_t j = 0; j < p; ++j) {
+      const scenes::FitParameter& q = spec.parameters[j];
+      // A central pair within the bounds: the step shrinks to fit against a bound it would cross.
+      const double h = std::min({std::abs(stepOf(q, x[j])), x[j] - q.min > 0.0 ? x[j] - q.min : HUGE_VAL,
+                                 q.max - x[j] > 0.0 ? q.max - x[j] : HUGE_VAL});
+      steps[j] = h;
+      for (const double sign : {1.0, -1.0}) {
+        std::vector<double> xj = x;
+        xj[j] = std::clamp(x[j] + sign * h, q.min, q.max);
+        points.push_back(xj);
+      }
+    }
+    const auto runs = fresh.run(points);
+    r.runs_uncertainty = fresh.runs();
+    if (!residualsOf(spec, fitted, runs[0], x, res.data())) throw std::runtime_error("a run failed at the fitted values");
+    std::vector<double> plus(static_cast<std::size_t>(n));
+    std::vector<double> minus(static_cast<std::size_t>(n));
+    for (std::size_t j = 0; j < p; ++j) {
+      if (!residualsOf(spec, fitted, runs[1 + 2 * j], points[1 + 2 * j], plus.data()) ||
+          !residualsOf(spec, fitted, runs[2 + 2 * j], points[2 + 2 * j], minus.data())) {
+        throw std::runtime_error("a run failed next to the fitted values");
+      }
+      const double span = points[1 + 2 * j][j] - points[2 + 2 * j][j];
+      for (int i = 0; i < n; ++i) {
+        const auto k = static_cast<std::size_t>(i);
+        jac(i, static_cast<Eigen::Index>(j)) = span > 0.0 ? (plus[k] - minus[k]) / span : 0.0;
+      }
+    }
+  }
   double ssr = 0.0;
   for (double v : res) ssr += v * v;
   const double dof = std::max(1, n - static_cast<int>(p));
@@ -281,7 +312,7 @@ FitResult fitParameters(const scenes::FitSpec& spec, const FitOptions& options) 
   // Every log, held-out ones too, at the fitted values.
   LogRunner scorer(spec, all, std::max(1U, options.jobs));
   const auto final_runs = scorer.run({x});
-  r.runs = runner.runs() + scorer.runs();
+  r.runs = runner.runs() + r.runs_uncertainty + scorer.runs();
   for (std::size_t l = 0; l < spec.logs.size(); ++l) {
     const scenes::FitLog& log = spec.logs[l];
     FittedLog fl;

@@ -5,10 +5,12 @@
 //
 // Residuals: per fitted log and row, sqrt(weight) (simulated - measured) /
 // sigma (tip logs: x, y, z each); per prior, (value - mean) / sigma. The
-// Jacobian is by forward differences, step 2e-3 x max(|value|, 1 % of the
-// bounds' span) (inward at a bound), its p + 1 runs per log done in
-// parallel on `jobs` threads; every run is deterministic, so the
-// differences are clean. Uncertainty at the optimum: covariance s^2 (J^T J)^-1
+// solver's Jacobian is by forward differences, step h = 2e-3 x max(|value|,
+// 1 % of the bounds' span) (inward at a bound), its p + 1 runs per log done
+// in parallel on `jobs` threads; every run is deterministic, so the
+// differences are clean. Uncertainty at the optimum: from a Jacobian of
+// central differences (+/- h, within the bounds; 2p + 1 runs per log, their
+// own), covariance s^2 (J^T J)^-1
 // with s^2 = sum r^2 / (N - p) (the reduced chi-square: the stated sigma
 // need not be right), by SVD; a direction whose singular value is below
 // 1e-9 of the largest is not identifiable (its parameters' sigma is
@@ -64,7 +66,8 @@ struct FitResult {
   double final_cost = 0.0;
   int residual_count = 0;
   int iterations = 0;
-  long runs = 0;
+  long runs = 0;                // all twin runs: the solver's, the uncertainty's, the final scoring's
+  long runs_uncertainty = 0;     // of which the central-difference Jacobian at the optimum
   bool converged = false;
   std::string termination;      // Ceres's message
   std::vector<FittedLog> logs;  // every log of the spec, fitted and held out, in file order

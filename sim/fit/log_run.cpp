@@ -1,5 +1,6 @@
 #include "sim/fit/log_run.h"
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 
