@@ -17,7 +17,7 @@ namespace vine::sim {
 
 namespace {
 
-constexpr double kRelativeStep = 2e-3;
+constexpr double kRelativeStep = 1e-2;
 constexpr double kSpanStep = 0.01;
 constexpr double kSingularCutoff = 1e-9;
 
@@ -197,7 +197,14 @@ FitResult fitParameters(const scenes::FitSpec& spec, const FitOptions& options) 
   so.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
   so.linear_solver_type = ceres::DENSE_QR;
   so.max_num_iterations = spec.max_iterations;
-  so.function_tolerance = 1e-8;
+  // A relative decrease below 1e-6 is a change of the chi-square far below 1 (0.0014 for N = 1500), which
+  // moves no parameter by a visible fraction of its sigma; it is also the size of the runs' round-off
+  // (CVODE's adaptive steps), so asking for less only spends runs on noise.
+  so.function_tolerance = 1e-6;
+  // Ceres improves a step clipped by a bound with a projected line search, whose every trial needs a
+  // Jacobian (p + 1 runs per log); measured on the worked example it spent 400 runs without a better
+  // point. The clipped step alone is taken instead.
+  so.max_num_line_search_step_size_iterations = 0;
   so.parameter_tolerance = 1e-6;
   so.gradient_tolerance = 1e-12;
   so.num_threads = 1;  // the parallelism is in the runs

@@ -5,10 +5,12 @@
 //
 // Residuals: per fitted log and row, sqrt(weight) (simulated - measured) /
 // sigma (tip logs: x, y, z each); per prior, (value - mean) / sigma. The
-// solver's Jacobian is by forward differences, step h = 2e-3 x max(|value|,
+// solver's Jacobian is by forward differences, step h = 1e-2 x max(|value|,
 // 1 % of the bounds' span) (inward at a bound), its p + 1 runs per log done
-// in parallel on `jobs` threads; every run is deterministic, so the
-// differences are clean. Uncertainty at the optimum: from a Jacobian of
+// in parallel on `jobs` threads. Every run is deterministic, but carries
+// the round-off of CVODE's adaptive steps (about 1e-6 of the length): the
+// step is large enough that this stays below 1 % of the differences
+// (docs/design/fit.md). Uncertainty at the optimum: from a Jacobian of
 // central differences (+/- h, within the bounds; 2p + 1 runs per log, their
 // own), covariance s^2 (J^T J)^-1
 // with s^2 = sum r^2 / (N - p) (the reduced chi-square: the stated sigma
