@@ -82,10 +82,18 @@ void checkRun(const RunSpec& spec, Diagnostics& diags, const SourceMark& at, con
   if (spec.scene.empty()) return;
   LoadResult<Scene> scene = loadScene(spec.scene, spec.overrides, SceneLoadOptions{spec.robot, spec.teleop});
   if (!scene.ok()) {
-    if (scene.diagnostics.size() == 1 && scene.diagnostics.front().line == 0) {
-      diags.error(at, "cannot open scene '" + spec.scene + "'");
-    } else {
-      diags.append(scene.diagnostics);
+    // A file that cannot be opened has a diagnostic at line 0: the scene
+    // itself, or the robot or teleop file the run gives in its place.
+    for (const Diagnostic& d : scene.diagnostics) {
+      if (d.line == 0 && d.file == spec.scene) {
+        diags.error(at, "cannot open scene '" + spec.scene + "'");
+      } else if (d.line == 0 && d.file == spec.teleop) {
+        diags.error(at, "cannot open teleop file '" + spec.teleop + "'");
+      } else if (d.line == 0 && d.file == spec.robot) {
+        diags.error(at, "cannot open robot file '" + spec.robot + "'");
+      } else {
+        diags.append({d});
+      }
     }
     return;
   }

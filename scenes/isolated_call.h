@@ -10,7 +10,14 @@
 // another thread of the parent may hold: glibc's malloc and stdio are safe
 // (glibc re-initialises their locks in the child), and assimp's own locks
 // are never taken by the parent, which does not call assimp itself.
+//
+// Two forms: runIsolated, one child per call (what the loaders use: a few
+// reads per run), and IsolatedServer, one child answering call after call
+// until it crashes or runs out of time (the mesh fuzz harness: 10^6 reads,
+// where a fork and an exit per read cost 20-70 times the read itself).
 #pragma once
+
+#include <sys/types.h>
 
 #include <functional>
 #include <optional>
@@ -26,5 +33,30 @@ struct IsolatedResult {
 // Runs work() in a child and waits at most time_limit_s [s] for it; a child
 // still running then is killed. An exception escaping work() is a failure.
 IsolatedResult runIsolated(const std::function<std::string()>& work, double time_limit_s);
+
+// A child process that answers requests with serve(request), one after the
+// other. The child is started at the first call, and again at the call after
+// one that crashed it, threw or ran out of time (the child is then killed),
+// so each call's answer or error is that of runIsolated([&] { return
+// serve(request); }, time_limit_s) but for what serve() left behind in the
+// child from earlier requests. Not copyable; one caller at a time.
+class IsolatedServer {
+ public:
+  explicit IsolatedServer(std::function<std::string(const std::string&)> serve);
+  ~IsolatedServer();  // ends the child (it reads the end of its requests and exits)
+  IsolatedServer(const IsolatedServer&) = delete;
+  IsolatedServer& operator=(const IsolatedServer&) = delete;
+
+  IsolatedResult call(const std::string& request, double time_limit_s);
+  int childrenStarted() const { return started_; }
+
+ private:
+  int stop(bool kill_child);  // closes the socket, reaps the child (killed first if asked); its wait status
+
+  std::function<std::string(const std::string&)> serve_;
+  pid_t pid_ = -1;     // the child, or -1 when none runs
+  int socket_ = -1;    // this end of the child's socket pair
+  int started_ = 0;
+};
 
 }  // namespace vine::scenes

@@ -9,6 +9,7 @@
 #include <cstring>
 #include <fstream>
 #include <functional>
+#include <stdexcept>
 
 #include "scenes/isolated_call.h"
 #include "scenes/schema.h"
@@ -165,10 +166,14 @@ MeshLoad decode(const std::string& bytes, const std::string& name) {
   return {std::move(mesh), ""};
 }
 
-// assimp 5.2's PLY reader never returns on a header without its
-// end_header line (found by tests/fuzz); such a file is refused before
-// assimp sees it, rather than after the time limit.
-constexpr std::size_t kPlyHeaderMaxBytes = 1 << 16;
+// Files that assimp 5.2 mishandles (found by tests/fuzz) are refused from
+// their first bytes, before assimp sees them:
+// * a PLY header without its end_header line: the PLY reader never returns;
+// * a binary glTF (GLB, both versions) whose JSON chunk claims more bytes
+//   than the file has: the importer allocates and zero-fills that many (up
+//   to 4 GB) before it finds out; a 564-byte file claiming 2 GB took 3 s,
+//   one claiming 4 GB 20 s (9 s of it clearing pages).
+constexpr std::size_t kHeadBytes = 1 << 16;
 
 std::string plyHeaderProblem(std::string_view head, const std::string& name) {
   for (std::size_t at = head.find("end_header"); at != std::string_view::npos; at = head.find("end_header", at + 1)) {
@@ -178,24 +183,92 @@ std::string plyHeaderProblem(std::string_view head, const std::string& name) {
     if (starts_line && ends_line) return "";
   }
   return "cannot read mesh '" + name + "': its PLY header has no end_header line in the first " +
-         std::to_string(kPlyHeaderMaxBytes) + " bytes";
+         std::to_string(kHeadBytes) + " bytes";
+}
+
+// A GLB file: "glTF", its version, its length, then (both versions) the
+// JSON chunk's length at byte 12 and its content from byte 20.
+constexpr std::size_t kGlbHeadBytes = 20;
+
+std::string glbHeaderProblem(std::string_view head, std::uint64_t file_size, const std::string& name) {
+  if (head.size() < kGlbHeadBytes || !head.starts_with("glTF")) return "";
+  std::uint64_t chunk = 0;
+  for (int k = 3; k >= 0; --k) chunk = chunk << 8 | static_cast<unsigned char>(head[12 + static_cast<std::size_t>(k)]);
+  if (chunk <= file_size - kGlbHeadBytes) return "";
+  return "cannot read mesh '" + name + "': its GLB header gives its JSON chunk " + std::to_string(chunk) +
+         " bytes, but the file has " + std::to_string(file_size - kGlbHeadBytes) + " after the headers";
+}
+
+// `head`: the file's first bytes (up to kHeadBytes) of file_size.
+std::string headerProblem(std::string_view head, std::uint64_t file_size, bool ply, const std::string& name) {
+  if (ply) {
+    if (std::string problem = plyHeaderProblem(head, name); !problem.empty()) return problem;
+  }
+  return glbHeaderProblem(head, file_size, name);
+}
+
+MeshLoad answerOf(const IsolatedResult& r, const std::string& name) {
+  if (!r.output) return {std::nullopt, "cannot read mesh '" + name + "': the reader (assimp) " + r.error};
+  return decode(*r.output, name);
 }
 
 MeshLoad readIsolated(const std::function<MeshLoad()>& read, const std::string& name, double time_limit_s) {
-  const IsolatedResult r = runIsolated([&read] { return encode(read()); }, time_limit_s);
-  if (!r.output) return {std::nullopt, "cannot read mesh '" + name + "': the reader (assimp) " + r.error};
-  return decode(*r.output, name);
+  return answerOf(runIsolated([&read] { return encode(read()); }, time_limit_s), name);
+}
+
+// assimp's format hint: the extension without its dot.
+std::string formatHint(const std::string& extension) {
+  return extension.empty() || extension.front() != '.' ? extension : extension.substr(1);
+}
+
+std::string headerProblemInMemory(const void* data, std::size_t size, const std::string& hint, const std::string& name) {
+  return headerProblem(std::string_view(static_cast<const char*>(data), std::min(size, kHeadBytes)), size,
+                       lowerExtension("x." + hint) == ".ply", name);
+}
+
+MeshLoad importFromMemory(const void* data, std::size_t size, const std::string& hint, const std::string& name,
+                          double scale) {
+  Assimp::Importer importer;
+  return collectTriangles(importer.ReadFileFromMemory(data, size, kImportFlags, hint.c_str()), importer, name, scale);
+}
+
+// A request to a MeshReaderProcess: the hint and the name, each ended by a
+// NUL byte, the scale (a double's bytes), then the file's bytes.
+std::string meshRequest(const void* data, std::size_t size, const std::string& hint, const std::string& name,
+                        double scale) {
+  std::string out = hint + '\0' + name + '\0';
+  out.append(reinterpret_cast<const char*>(&scale), sizeof scale);
+  out.append(static_cast<const char*>(data), size);
+  return out;
+}
+
+std::string serveMeshRequest(const std::string& request) {
+  const std::size_t hint_end = request.find('\0');
+  const std::size_t name_end = request.find('\0', hint_end + 1);
+  const std::size_t data_at = name_end + 1 + sizeof(double);
+  if (hint_end == std::string::npos || name_end == std::string::npos || data_at > request.size()) {
+    throw std::invalid_argument("malformed mesh request");
+  }
+  double scale = 0.0;
+  std::memcpy(&scale, request.data() + name_end + 1, sizeof scale);
+  return encode(importFromMemory(request.data() + data_at, request.size() - data_at, request.substr(0, hint_end),
+                                 request.substr(hint_end + 1, name_end - hint_end - 1), scale));
 }
 
 }  // namespace
 
 MeshLoad loadTriangleMesh(const std::string& path, double scale, double time_limit_s) {
-  if (lowerExtension(path) == ".ply") {
+  {
     std::ifstream in(path, std::ios::binary);
-    std::string head(kPlyHeaderMaxBytes, '\0');
+    std::string head(kHeadBytes, '\0');
     in.read(head.data(), static_cast<std::streamsize>(head.size()));
     head.resize(static_cast<std::size_t>(in.gcount()));
-    if (std::string problem = plyHeaderProblem(head, path); !problem.empty()) return {std::nullopt, problem};
+    std::error_code ec;
+    const std::uintmax_t size = fs::file_size(path, ec);
+    if (std::string problem = headerProblem(head, ec ? head.size() : size, lowerExtension(path) == ".ply", path);
+        !problem.empty()) {
+      return {std::nullopt, problem};
+    }
   }
   return readIsolated(
       [&] {
@@ -207,18 +280,18 @@ MeshLoad loadTriangleMesh(const std::string& path, double scale, double time_lim
 
 MeshLoad loadTriangleMeshFromMemory(const void* data, std::size_t size, const std::string& extension,
                                     const std::string& name, double scale, double time_limit_s) {
-  const std::string hint = extension.empty() || extension.front() != '.' ? extension : extension.substr(1);
-  if (lowerExtension("x." + hint) == ".ply") {
-    const std::string_view bytes(static_cast<const char*>(data), std::min(size, kPlyHeaderMaxBytes));
-    if (std::string problem = plyHeaderProblem(bytes, name); !problem.empty()) return {std::nullopt, problem};
-  }
-  return readIsolated(
-      [&] {
-        Assimp::Importer importer;
-        return collectTriangles(importer.ReadFileFromMemory(data, size, kImportFlags, hint.c_str()), importer, name,
-                                scale);
-      },
-      name, time_limit_s);
+  const std::string hint = formatHint(extension);
+  if (std::string problem = headerProblemInMemory(data, size, hint, name); !problem.empty()) return {std::nullopt, problem};
+  return readIsolated([&] { return importFromMemory(data, size, hint, name, scale); }, name, time_limit_s);
+}
+
+MeshReaderProcess::MeshReaderProcess() : server_(serveMeshRequest) {}
+
+MeshLoad MeshReaderProcess::read(const void* data, std::size_t size, const std::string& extension,
+                                 const std::string& name, double scale, double time_limit_s) {
+  const std::string hint = formatHint(extension);
+  if (std::string problem = headerProblemInMemory(data, size, hint, name); !problem.empty()) return {std::nullopt, problem};
+  return answerOf(server_.call(meshRequest(data, size, hint, name, scale), time_limit_s), name);
 }
 
 }  // namespace vine::scenes

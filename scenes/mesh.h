@@ -17,6 +17,7 @@
 
 #include "scenes/diagnostic.h"
 #include "scenes/geometry.h"
+#include "scenes/isolated_call.h"
 
 namespace vine::scenes {
 
@@ -54,5 +55,21 @@ MeshLoad loadTriangleMesh(const std::string& path, double scale, double time_lim
 // assimp the format, `name` is used in messages. For the fuzz harness.
 MeshLoad loadTriangleMeshFromMemory(const void* data, std::size_t size, const std::string& extension,
                                     const std::string& name, double scale, double time_limit_s = kMeshReadLimitS);
+
+// loadTriangleMeshFromMemory's read, with the same checks, answers and
+// messages, but assimp runs in one child process for call after call (a new
+// one after a crash or a time-out: IsolatedServer), not one per call. For the
+// mesh fuzz harness, whose 10^6 reads would otherwise cost a fork and an exit
+// each. What one read leaves in assimp's state meets the next.
+class MeshReaderProcess {
+ public:
+  MeshReaderProcess();
+  MeshLoad read(const void* data, std::size_t size, const std::string& extension, const std::string& name,
+                double scale, double time_limit_s);
+  int processesStarted() const { return server_.childrenStarted(); }
+
+ private:
+  IsolatedServer server_;
+};
 
 }  // namespace vine::scenes

@@ -4,6 +4,9 @@
 #include <cmath>
 #include <limits>
 #include <variant>
+#include <vector>
+
+#include <Eigen/Geometry>
 
 #include "scenes/schema.h"
 
@@ -49,21 +52,47 @@ double triangleDistance(const Vector3d& p, const Vector3d& a, const Vector3d& b,
   return (p - (a + ab * (vb * denom) + ac * (vc * denom))).norm();
 }
 
-// Distance of a world point to a body: signed for solids, unsigned for a
-// triangle mesh.
-double bodyDistance(const Body& body, const Vector3d& world_m) {
-  const Vector3d p = body.pose.orientation.conjugate() * (world_m - body.pose.position_m);
+// Distance of a point (body frame) to a solid body: negative inside.
+double solidDistance(const Body& body, const Vector3d& p) {
   if (const auto* box = std::get_if<BoxShape>(&body.shape)) return boxDistance(p, 0.5 * box->size_m);
   if (const auto* cyl = std::get_if<CylinderShape>(&body.shape)) {
     return cylinderDistance(p, cyl->radius_m, 0.5 * cyl->height_m);
   }
   if (const auto* sph = std::get_if<SphereShape>(&body.shape)) return p.norm() - sph->radius_m;
-  if (std::get_if<PlaneShape>(&body.shape)) return p.z();
-  const auto& mesh = std::get<MeshShape>(body.shape).mesh;
+  return p.z();  // a plane
+}
+
+// Distance of the nearest of `points` (body frame) to the mesh's triangles
+// when it is below `horizon`, else a value >= horizon. A triangle whose
+// bounding box lies farther than the horizon from the points' bounding box
+// along some axis is farther than that from every point, and is passed over
+// with one box test instead of a distance per point: a 9300-triangle cave
+// costs 9300 box tests, not 9300 distances for each of some 30 points.
+double meshDistance(const TriangleMesh& mesh, const std::vector<Vector3d>& points, double horizon) {
+  Eigen::AlignedBox3d near;
+  for (const Vector3d& p : points) near.extend(p);
+  near.min().array() -= horizon;
+  near.max().array() += horizon;
   double best = std::numeric_limits<double>::infinity();
   for (const auto& t : mesh.triangles) {
-    best = std::min(best, triangleDistance(p, mesh.vertices_m[t[0]], mesh.vertices_m[t[1]], mesh.vertices_m[t[2]]));
+    const Vector3d& a = mesh.vertices_m[t[0]];
+    const Vector3d& b = mesh.vertices_m[t[1]];
+    const Vector3d& c = mesh.vertices_m[t[2]];
+    const Eigen::AlignedBox3d box(a.cwiseMin(b).cwiseMin(c), a.cwiseMax(b).cwiseMax(c));
+    if (!near.intersects(box)) continue;
+    for (const Vector3d& p : points) best = std::min(best, triangleDistance(p, a, b, c));
   }
+  return best;
+}
+
+// Distance of the nearest world point to a body (signed for solids,
+// unsigned for a triangle mesh), exact below `horizon`.
+double nearestDistance(const Body& body, const std::vector<Vector3d>& world_m, double horizon) {
+  std::vector<Vector3d> local;
+  for (const Vector3d& p : world_m) local.push_back(body.pose.orientation.conjugate() * (p - body.pose.position_m));
+  if (const auto* mesh = std::get_if<MeshShape>(&body.shape)) return meshDistance(mesh->mesh, local, horizon);
+  double best = std::numeric_limits<double>::infinity();
+  for (const Vector3d& p : local) best = std::min(best, solidDistance(body, p));
   return best;
 }
 
@@ -104,8 +133,7 @@ void checkStartClearance(const Scene& scene, const Node* obstacle_list, const No
   }
   for (const Obstacle& o : scene.obstacles) {
     for (const Body& body : o.bodies) {
-      double nearest = std::numeric_limits<double>::infinity();
-      for (const Vector3d& p : axis_points) nearest = std::min(nearest, bodyDistance(body, p));
+      const double nearest = nearestDistance(body, axis_points, 0.5 * r);
       if (!(nearest < 0.5 * r)) continue;
       SourceMark at = obstacleMark(obstacle_list, o.name);
       if (at.file.empty()) at = SourceMark{scene.source_path, 1, 1};

@@ -9,7 +9,8 @@
 # and runs each harness with a 1 s hang limit and a 2 GB memory limit.
 # A crash, hang or sanitizer report stops that harness and leaves its input
 # in build-fuzz/artifacts/NAME/; the summary of every harness (executions,
-# new corpus inputs, artifacts) is printed and kept in build-fuzz/report.txt.
+# their rate, the slowest, new corpus inputs, artifacts, and what the harness
+# reports itself) is printed and kept in build-fuzz/report.txt.
 # Exit status: 0 when no harness left an artifact.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -48,11 +49,15 @@ for h in "${harnesses[@]}"; do
   code=$?
   set -e
   seconds=$(( $(date +%s) - start ))
-  execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo "?")
+  stat() { grep -o "stat::$1: *[0-9]*" "$log" | grep -o '[0-9]*$' || echo "?"; }
   found=$(find "$artifacts" -type f | wc -l)
   reports=$(grep -c -E 'ERROR: (AddressSanitizer|LeakSanitizer|libFuzzer)|runtime error:' "$log" || true)
-  line="$h: $execs executions in $seconds s, exit $code, corpus $before -> $(find "$corpus" -type f | wc -l), artifacts $found, sanitizer/libFuzzer reports $reports"
+  line="$h: $(stat number_of_executed_units) executions in $seconds s ($(stat average_exec_per_sec)/s, slowest"
+  line+=" $(stat slowest_unit_time_sec) s, peak RSS $(stat peak_rss_mb) MB), exit $code, corpus $before ->"
+  line+=" $(find "$corpus" -type f | wc -l), artifacts $found, sanitizer/libFuzzer reports $reports"
   echo "$line" | tee -a "$report"
+  # What a harness says of its own at exit (the mesh harness: reads that crashed or hung assimp).
+  grep -E '^[a-z]+ harness: ' "$log" | tee -a "$report" || true
   [ "$code" -eq 0 ] && [ "$found" -eq 0 ] || status=1
 done
 exit $status

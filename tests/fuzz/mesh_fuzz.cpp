@@ -4,10 +4,19 @@
 // "ply" -> PLY, "glTF" -> GLB, "{" -> glTF, "solid" or a NUL byte -> STL
 // (ASCII or binary), anything else -> OBJ. A mesh that loads must keep the
 // TriangleMesh invariant: finite vertices and in-range, non-degenerate
-// triangles. assimp runs in a child process (scenes/isolated_call.h), so a
-// file that hangs or crashes assimp is an error of the loader here.
+// triangles.
+//
+// The read is loadTriangleMeshFromMemory's, with its checks and messages,
+// through a MeshReaderProcess: assimp runs in one child process for read
+// after read, not in a fresh one per read (a fork and an exit per read cost
+// 20-70 times the read), and a file that hangs or crashes assimp is an error
+// of the loader, after which the next read starts a new child. A child that
+// ends with an exit status instead (a sanitizer's report: ASan and UBSan
+// exit with 1) fails the harness, so that the fuzzer keeps the input. At
+// exit the harness prints how many reads assimp crashed or hung on.
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
 #include <string>
 #include <string_view>
 
@@ -28,15 +37,48 @@ const char* formatOf(std::string_view d) {
   return ".obj";
 }
 
+// The reader process and what became of the reads, reported at exit.
+struct Campaign {
+  vine::scenes::MeshReaderProcess reader;
+  long reads = 0;
+  long meshes = 0;
+  long crashed = 0;    // assimp crashed the reader process
+  long timed_out = 0;  // assimp did not finish within kTimeLimitS
+  long threw = 0;      // an exception left assimp's import
+  ~Campaign() {
+    std::fprintf(stderr,
+                 "mesh harness: %ld reads, %ld meshes; assimp crashed on %ld, did not finish within %.1f s on %ld, threw "
+                 "on %ld (each an error of the loader); %d reader processes started\n",
+                 reads, meshes, crashed, kTimeLimitS, timed_out, threw, reader.processesStarted());
+  }
+};
+
+// The loader's words for a reader process that gave no answer; matched at
+// the start only, since assimp's own errors quote the file's bytes.
+void count(Campaign& c, const std::string& name, const std::string& error) {
+  const std::string reader = "cannot read mesh '" + name + "': the reader (assimp) ";
+  const auto says = [&](std::string_view what) { return error.starts_with(reader + std::string(what)); };
+  if (says("crashed")) ++c.crashed;
+  if (says("did not finish")) ++c.timed_out;
+  if (says("failed (an exception)")) ++c.threw;
+  if (says("failed (exit status")) vine::fuzz::fail("the reader's process reported: " + error);
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  static Campaign campaign;
   const std::string_view bytes(reinterpret_cast<const char*>(data), size);
   const std::string extension = formatOf(bytes);
-  const vine::scenes::MeshLoad load =
-      vine::scenes::loadTriangleMeshFromMemory(data, size, extension, "mesh" + extension, 1.0, kTimeLimitS);
+  const std::string name = "mesh" + extension;
+  const vine::scenes::MeshLoad load = campaign.reader.read(data, size, extension, name, 1.0, kTimeLimitS);
+  ++campaign.reads;
   if (load.mesh.has_value() == !load.error.empty()) vine::fuzz::fail("a mesh together with an error, or neither");
-  if (!load.mesh) return 0;
+  if (!load.mesh) {
+    count(campaign, name, load.error);
+    return 0;
+  }
+  ++campaign.meshes;
   const auto& m = *load.mesh;
   if (m.triangles.empty()) vine::fuzz::fail("a mesh without triangles");
   for (const auto& v : m.vertices_m) {

@@ -6,6 +6,7 @@ vinesim_add_test(test_scenes
   overrides_test.cpp
   teleop_test.cpp
   units_geometry_test.cpp
+  start_clearance_test.cpp
   scoring_batch_test.cpp
   docs_examples_test.cpp
   layering_test.cpp)

@@ -4,9 +4,15 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <stdexcept>
+#include <vector>
 
+#include "scenes/batch.h"
 #include "scenes/isolated_call.h"
 #include "scenes/mesh.h"
 #include "scenes/text_file.h"
@@ -53,6 +59,68 @@ TEST(FuzzFindings, MeshThatCrashesAssimpIsAnError) {
   EXPECT_EQ(load.error.rfind("cannot read mesh", 0), 0u) << load.error;
 }
 
+// A 564-byte GLB whose JSON chunk claims 2^31 + 460 bytes: assimp 5.2
+// allocated and cleared 2 GB for it (3 s) before it gave up; the loader
+// refuses it from its header, from a file and from memory alike.
+TEST(FuzzFindings, GlbChunkPastTheEndIsRefused) {
+  const std::string path = sourcePath("tests/fuzz/corpus/mesh/glb_chunk_past_the_end_allocates_2gb.glb");
+  const MeshLoad load = loadTriangleMesh(path, 1.0);
+  EXPECT_FALSE(load.mesh.has_value());
+  const std::string why = "': its GLB header gives its JSON chunk 2147484108 bytes, but the file has 544 after the headers";
+  EXPECT_EQ(load.error, "cannot read mesh '" + path + why);
+  std::ifstream in(path, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const MeshLoad from_memory = loadTriangleMeshFromMemory(bytes.data(), bytes.size(), ".obj", "m", 1.0);
+  EXPECT_EQ(from_memory.error, "cannot read mesh 'm" + why);  // the magic decides, not the name
+  // The same header with a chunk that fits goes on to assimp.
+  std::string fitting = bytes;
+  fitting[12] = static_cast<char>(fitting.size() - 20);
+  fitting[13] = fitting[14] = fitting[15] = 0;
+  const MeshLoad fits = loadTriangleMeshFromMemory(fitting.data(), fitting.size(), ".glb", "m", 1.0);
+  EXPECT_EQ(fits.error.find("GLB header"), std::string::npos) << fits.error;
+}
+
+// A mutated case file whose Chavín run names a teleop script that does not
+// exist beside the case file: that was reported as "cannot open scene" (the
+// scene opened fine); and its three scene checks against the two Chavín
+// meshes ran past libFuzzer's 1 s under ASan, most of it measuring every
+// triangle from every point of the robot's start (start_clearance.cpp now
+// passes over the triangles far from it). Read as the harness reads it, from
+// tests/batch/.
+TEST(FuzzFindings, CaseWithAMissingTeleopNamesTheTeleop) {
+  const LoadResult<std::string> text =
+      readTextFile(sourcePath("tests/fuzz/corpus/cases/mesh_scenes_and_a_missing_teleop.yaml"));
+  ASSERT_TRUE(text.ok());
+  const std::string as = sourcePath("tests/batch/fuzz_input.yaml");
+  const LoadResult<CaseFile> r = loadCaseText(as, *text.value);
+  ASSERT_EQ(r.diagnostics.size(), 3u) << test::formatAll(r.diagnostics);
+  EXPECT_EQ(formatDiagnostic(r.diagnostics[0]),
+            as + ":38:5: error: cannot open teleop file '" + sourcePath("tests/batch/teleop/grow_then_retract.yaml") + "'");
+  EXPECT_EQ(formatDiagnostic(r.diagnostics[1]),
+            as + ":54:9: error: case 'chavin_l3_duct       @' metric: missing required key 'tolerance'");
+  EXPECT_EQ(formatDiagnostic(r.diagnostics[2]), as + ":54:54: error: case 'chavin_l3_duct       @' metric: unknown key '0'");
+}
+
+// Each file a run cannot open is named as what it is.
+TEST(FuzzFindings, CaseRunsNameTheFileTheyCannotOpen) {
+  test::TempDir dir;
+  const std::string here = dir.path().string() + "/";
+  const std::string scene = sourcePath("scenes/robosoft2018.yaml");
+  const struct {
+    std::string run;
+    std::string error;
+  } runs[] = {{"scene: none.yaml", "cannot open scene '" + here + "none.yaml'"},
+              {"scene: " + scene + ", teleop: none.yaml", "cannot open teleop file '" + here + "none.yaml'"},
+              {"scene: " + scene + ", robot: none.yaml", "cannot open robot file '" + here + "none.yaml'"}};
+  for (const auto& run : runs) {
+    const std::string path = dir.write("c.yaml", "kind: cases\ncases:\n  - {name: a, " + run.run +
+                                                     ", metrics: [{name: buckled, golden: false, tolerance: 0}]}\n");
+    const LoadResult<CaseFile> r = loadCaseFile(path);
+    ASSERT_EQ(r.diagnostics.size(), 1u) << test::formatAll(r.diagnostics);
+    EXPECT_EQ(formatDiagnostic(r.diagnostics[0]), path + ":3:5: error: " + run.error);
+  }
+}
+
 // The child process that runs a reader: its answer comes back whole, and a
 // child that hangs, crashes or throws ends as an error of the caller's.
 TEST(FuzzFindings, IsolatedWorkEndsAsAnAnswerOrAnError) {
@@ -76,6 +144,84 @@ TEST(FuzzFindings, IsolatedWorkEndsAsAnAnswerOrAnError) {
   EXPECT_EQ(crash.error, "crashed (signal 11)");
   const IsolatedResult thrown = runIsolated([]() -> std::string { throw std::runtime_error("no"); }, 10.0);
   EXPECT_EQ(thrown.error, "failed (an exception)");
+}
+
+// The long-lived child of the mesh fuzz harness: answers come back whole, in
+// order, from one process; a request that crashes it, hangs it or throws is
+// that call's error, as runIsolated gives it, and the next call has a new child.
+TEST(FuzzFindings, IsolatedServerAnswersUntilACrashThenStartsAgain) {
+  IsolatedServer server([](const std::string& request) -> std::string {
+    if (request == "segv") std::raise(SIGSEGV);
+    if (request == "hang") {
+      for (;;) ::pause();
+    }
+    if (request == "throw") throw std::runtime_error("no");
+    if (request == "pid") return std::to_string(::getpid());
+    return request + request;
+  });
+  const IsolatedResult big = server.call(std::string(150000, 'x'), 10.0);
+  ASSERT_TRUE(big.output.has_value()) << big.error;
+  EXPECT_EQ(*big.output, std::string(300000, 'x'));  // both ways more than a socket holds at once
+  const IsolatedResult first = server.call("pid", 10.0);
+  const IsolatedResult again = server.call("pid", 10.0);
+  ASSERT_TRUE(first.output && again.output);
+  EXPECT_EQ(*first.output, *again.output);  // the same child
+  EXPECT_NE(*first.output, std::to_string(::getpid()));
+  EXPECT_EQ(server.childrenStarted(), 1);
+  EXPECT_EQ(server.call("segv", 10.0).error, "crashed (signal 11)");
+  EXPECT_EQ(server.call("hang", 0.3).error, "did not finish within 0.3 s");
+  EXPECT_EQ(server.call("throw", 10.0).error, "failed (an exception)");
+  const IsolatedResult after = server.call("ab", 10.0);
+  ASSERT_TRUE(after.output.has_value()) << after.error;
+  EXPECT_EQ(*after.output, "abab");
+  EXPECT_EQ(server.childrenStarted(), 4);  // the first, and one after each failure
+}
+
+// The fuzz harness's reader (one process for all reads) against the
+// loader's (one process per read), on every mesh of the seed corpus at two
+// scales: the same meshes bit for bit, the same errors word for word. A read
+// that crashes or hangs assimp ends the reader's process; the next read
+// starts another.
+TEST(FuzzFindings, MeshReaderProcessReadsAsTheLoaderDoes) {
+  std::vector<std::filesystem::path> files;
+  for (const auto& e : std::filesystem::directory_iterator(sourcePath("tests/fuzz/corpus/mesh"))) files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  MeshReaderProcess reader;
+  int meshes = 0;
+  int errors = 0;
+  int reader_failures = 0;
+  bool last_failed = false;
+  for (const std::filesystem::path& file : files) {
+    std::ifstream in(file, std::ios::binary);
+    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string ext = file.extension().string();
+    const std::string name = file.filename().string();
+    for (const double scale : {1.0, 0.001}) {
+      SCOPED_TRACE(name + " at scale " + std::to_string(scale));
+      const MeshLoad once = loadTriangleMeshFromMemory(bytes.data(), bytes.size(), ext, name, scale);
+      const MeshLoad served = reader.read(bytes.data(), bytes.size(), ext, name, scale, kMeshReadLimitS);
+      EXPECT_EQ(served.error, once.error);
+      last_failed = once.error.find("the reader (assimp)") != std::string::npos;
+      reader_failures += last_failed ? 1 : 0;
+      ASSERT_EQ(served.mesh.has_value(), once.mesh.has_value());
+      if (!once.mesh) {
+        ++errors;
+        continue;
+      }
+      ++meshes;
+      EXPECT_EQ(served.mesh->triangles, once.mesh->triangles);
+      ASSERT_EQ(served.mesh->vertices_m.size(), once.mesh->vertices_m.size());
+      for (std::size_t v = 0; v < once.mesh->vertices_m.size(); ++v) {
+        EXPECT_EQ(served.mesh->vertices_m[v], once.mesh->vertices_m[v]);
+      }
+    }
+  }
+  // The corpus has seven well-formed meshes and, at least, the PLY whose
+  // property line crashes assimp and the one refused before assimp.
+  EXPECT_GE(meshes, 14);
+  EXPECT_GE(errors, 4);
+  EXPECT_GE(reader_failures, 2);
+  EXPECT_EQ(reader.processesStarted(), 1 + reader_failures - (last_failed ? 1 : 0));
 }
 
 }  // namespace
