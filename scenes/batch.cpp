@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <charconv>
 #include <random>
+#include <set>
 
 #include "scenes/scene_loader.h"
 #include "scenes/schema.h"
@@ -75,6 +76,18 @@ RunSpec readRunSpec(MapReader& r, const std::string& file, Diagnostics& diags) {
   if (auto teleop = r.string("teleop")) spec.teleop = relativeTo(file, *teleop);
   spec.overrides = readOverrideMap(r.node("overrides"), diags, r.what());
   return spec;
+}
+
+// The diagnostics in their order, each told once: a problem of a sweep's
+// base is met again by the probe of every value (fuzzing found a grid whose
+// misspelt base key was reported six times).
+std::vector<Diagnostic> withoutRepeats(std::vector<Diagnostic> list) {
+  std::set<std::string> seen;
+  std::vector<Diagnostic> out;
+  for (Diagnostic& d : list) {
+    if (seen.insert(formatDiagnostic(d)).second) out.push_back(std::move(d));
+  }
+  return out;
 }
 
 // Loads the scene of a run so that its overrides are checked where written.
@@ -288,7 +301,7 @@ LoadResult<CaseFile> loadCaseText(const std::string& path, const std::string& te
       out.cases.push_back(std::move(rc));
     }
   }
-  if (!diags.empty()) return LoadResult<CaseFile>::failure(diags.take());
+  if (!diags.empty()) return LoadResult<CaseFile>::failure(withoutRepeats(diags.take()));
   return LoadResult<CaseFile>::success(std::move(out));
 }
 
@@ -388,7 +401,7 @@ LoadResult<SweepFile> loadSweepText(const std::string& path, const std::string& 
       out.runs.push_back(std::move(run));
     }
   }
-  if (!diags.empty()) return LoadResult<SweepFile>::failure(diags.take());
+  if (!diags.empty()) return LoadResult<SweepFile>::failure(withoutRepeats(diags.take()));
   return LoadResult<SweepFile>::success(std::move(out));
 }
 

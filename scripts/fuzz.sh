@@ -8,10 +8,15 @@
 # with clang, seeds build-fuzz/corpus/NAME from tests/fuzz/seeds/NAME.txt,
 # and runs each harness with a 1 s hang limit and a 2 GB memory limit.
 # A crash, hang or sanitizer report stops that harness and leaves its input
-# in build-fuzz/artifacts/NAME/; the summary of every harness (executions,
-# their rate, the slowest, new corpus inputs, artifacts, and what the harness
+# in build-fuzz/artifacts/NAME/. The hang limit is wall time, and on a
+# shared machine a niced run can get a tenth of a core for a second: a
+# timeout's input is run again (three times, 10 s limit), and when it then
+# finishes within 1 s it is not a hang; it moves to artifacts/NAME/load/,
+# is reported with its times, and the harness goes on with the executions
+# left (at most 5 times). The summary of every harness (executions, their
+# rate, the slowest, new corpus inputs, artifacts, and what the harness
 # reports itself) is printed and kept in build-fuzz/report.txt.
-# Exit status: 0 when no harness left an artifact.
+# Exit status: 0 when no harness left an artifact outside load/.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
@@ -19,6 +24,8 @@ runs=${1:-1000000}
 shift || true
 harnesses=("$@")
 [ ${#harnesses[@]} -gt 0 ] || harnesses=(scene robot teleop log cases sweep set mesh)
+limit_ms=1000
+max_resumes=5
 
 bash scripts/install-deps.sh --fuzz
 CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVINESIM_FUZZ=ON -DVINESIM_SANITIZE=ON \
@@ -26,6 +33,10 @@ CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo 
 targets=()
 for h in "${harnesses[@]}"; do targets+=("fuzz_$h"); done
 cmake --build build-fuzz -j"${VINESIM_JOBS:-2}" --target "${targets[@]}"
+
+# final_stat NAME LOG: libFuzzer's final statistic NAME in LOG (0 when absent).
+final_stat() { grep -o "stat::$1: *[0-9]*" "$2" | grep -o '[0-9]*$' | tail -1 || echo 0; }
+export ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1
 
 report=build-fuzz/report.txt
 : > "$report"
@@ -40,21 +51,43 @@ for h in "${harnesses[@]}"; do
     if [ -d "$entry" ]; then cp -n "$entry"/* "$corpus"/ 2>/dev/null || true; else cp -n "$entry" "$corpus"/; fi
   done < "tests/fuzz/seeds/$h.txt"
   before=$(find "$corpus" -type f | wc -l)
+  bin=build-fuzz/bin/fuzz_$h
   log=build-fuzz/fuzz_$h.log
+  : > "$log"
   start=$(date +%s)
-  set +e
-  ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
-    "build-fuzz/bin/fuzz_$h" -runs="$runs" -timeout=1 -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1 \
-    -artifact_prefix="$artifacts/" "$corpus" >"$log" 2>&1
-  code=$?
-  set -e
+  executed=0 legs=0 slowest=0 code=0
+  while [ "$executed" -lt "$runs" ]; do
+    legs=$((legs + 1))
+    leg=build-fuzz/fuzz_$h.leg.log
+    set +e
+    "$bin" -runs=$((runs - executed)) -timeout=1 -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1 \
+      -artifact_prefix="$artifacts/" "$corpus" >"$leg" 2>&1
+    code=$?
+    set -e
+    cat "$leg" >> "$log"
+    executed=$((executed + $(final_stat number_of_executed_units "$leg")))
+    s=$(final_stat slowest_unit_time_sec "$leg")
+    [ "$s" -le "$slowest" ] || slowest=$s
+    [ "$code" -ne 0 ] || break
+    mapfile -t timeouts < <(find "$artifacts" -maxdepth 1 -type f -name 'timeout-*')
+    [ ${#timeouts[@]} -eq 1 ] && [ "$legs" -le "$max_resumes" ] || break
+    best=""
+    for _ in 1 2 3; do
+      ms=$("$bin" -runs=1 -timeout=10 "${timeouts[0]}" 2>&1 | grep -o 'in [0-9]* ms' | grep -o '[0-9]*' || echo 99999)
+      [ -n "$best" ] && [ "$best" -le "$ms" ] || best=$ms
+    done
+    [ "$best" -lt "$limit_ms" ] || break
+    mkdir -p "$artifacts/load"
+    mv "${timeouts[0]}" "$artifacts/load/"
+    echo "$h: timeout after $executed executions; its input runs again in $best ms at best of 3 (the machine's load, not a hang): kept in $artifacts/load/, going on" | tee -a "$report"
+    code=0
+  done
   seconds=$(( $(date +%s) - start ))
-  stat() { grep -o "stat::$1: *[0-9]*" "$log" | grep -o '[0-9]*$' || echo "?"; }
-  found=$(find "$artifacts" -type f | wc -l)
-  reports=$(grep -c -E 'ERROR: (AddressSanitizer|LeakSanitizer|libFuzzer)|runtime error:' "$log" || true)
-  line="$h: $(stat number_of_executed_units) executions in $seconds s ($(stat average_exec_per_sec)/s, slowest"
-  line+=" $(stat slowest_unit_time_sec) s, peak RSS $(stat peak_rss_mb) MB), exit $code, corpus $before ->"
-  line+=" $(find "$corpus" -type f | wc -l), artifacts $found, sanitizer/libFuzzer reports $reports"
+  found=$(find "$artifacts" -maxdepth 1 -type f | wc -l)
+  reports=$(grep -c -E 'ERROR: (AddressSanitizer|LeakSanitizer)|runtime error:' "$log" || true)
+  line="$h: $executed executions in $seconds s ($(( executed / (seconds > 0 ? seconds : 1) ))/s, $legs leg(s), slowest"
+  line+=" $slowest s, peak RSS $(final_stat peak_rss_mb "$log") MB), exit $code, corpus $before ->"
+  line+=" $(find "$corpus" -type f | wc -l), artifacts $found, sanitizer reports $reports"
   echo "$line" | tee -a "$report"
   # What a harness says of its own at exit (the mesh harness: reads that crashed or hung assimp).
   grep -E '^[a-z]+ harness: ' "$log" | tee -a "$report" || true

@@ -101,6 +101,28 @@ TEST(FuzzFindings, CaseWithAMissingTeleopNamesTheTeleop) {
   EXPECT_EQ(formatDiagnostic(r.diagnostics[2]), as + ":54:54: error: case 'chavin_l3_duct       @' metric: unknown key '0'");
 }
 
+// A mutated sweep whose base misspells a scene key and whose grid axes are
+// unknown paths: each of the six probes (base + one value) met the base's
+// misspelling, and it was reported six times; it is told once, each value's
+// own problem at its value. (Its 110 ms under ASan once ran past libFuzzer's
+// 1 s on the shared machine: not a hang.)
+TEST(FuzzFindings, SweepBaseProblemIsToldOnce) {
+  const LoadResult<std::string> text =
+      readTextFile(sourcePath("tests/fuzz/corpus/sweep/misspelt_base_key_met_by_every_probe.yaml"));
+  ASSERT_TRUE(text.ok());
+  const std::string as = sourcePath("tests/batch/fuzz_input.yaml");
+  const LoadResult<SweepFile> r = loadSweepText(as, *text.value);
+  const std::string axis = ": error: scene: unknown key 'r]oepobvr_ralps'";
+  const std::string teleop = ": error: teleop script: unknown key 'eed'";
+  const std::vector<std::string> expected{
+      as + ":6:15: error: scene: unknown key 'duAation_s' (did you mean 'duration_s'?)",
+      as + ":8:21" + axis, as + ":8:23" + axis, as + ":9:16" + teleop, as + ":9:18" + teleop, as + ":9:21" + teleop,
+      as + ":9:37" + teleop};
+  std::vector<std::string> got;
+  for (const Diagnostic& d : r.diagnostics) got.push_back(formatDiagnostic(d));
+  EXPECT_EQ(got, expected);
+}
+
 // Each file a run cannot open is named as what it is.
 TEST(FuzzFindings, CaseRunsNameTheFileTheyCannotOpen) {
   test::TempDir dir;
