@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <charconv>
 #include <random>
+#include <set>
 
 #include "scenes/scene_loader.h"
 #include "scenes/schema.h"
@@ -77,15 +78,35 @@ RunSpec readRunSpec(MapReader& r, const std::string& file, Diagnostics& diags) {
   return spec;
 }
 
+// The diagnostics in their order, each told once: a problem of a sweep's
+// base is met again by the probe of every value (fuzzing found a grid whose
+// misspelt base key was reported six times).
+std::vector<Diagnostic> withoutRepeats(std::vector<Diagnostic> list) {
+  std::set<std::string> seen;
+  std::vector<Diagnostic> out;
+  for (Diagnostic& d : list) {
+    if (seen.insert(formatDiagnostic(d)).second) out.push_back(std::move(d));
+  }
+  return out;
+}
+
 // Loads the scene of a run so that its overrides are checked where written.
 void checkRun(const RunSpec& spec, Diagnostics& diags, const SourceMark& at, const std::vector<std::string>& metrics) {
   if (spec.scene.empty()) return;
   LoadResult<Scene> scene = loadScene(spec.scene, spec.overrides, SceneLoadOptions{spec.robot, spec.teleop});
   if (!scene.ok()) {
-    if (scene.diagnostics.size() == 1 && scene.diagnostics.front().line == 0) {
-      diags.error(at, "cannot open scene '" + spec.scene + "'");
-    } else {
-      diags.append(scene.diagnostics);
+    // A file that cannot be opened has a diagnostic at line 0: the scene
+    // itself, or the robot or teleop file the run gives in its place.
+    for (const Diagnostic& d : scene.diagnostics) {
+      if (d.line == 0 && d.file == spec.scene) {
+        diags.error(at, "cannot open scene '" + spec.scene + "'");
+      } else if (d.line == 0 && d.file == spec.teleop) {
+        diags.error(at, "cannot open teleop file '" + spec.teleop + "'");
+      } else if (d.line == 0 && d.file == spec.robot) {
+        diags.error(at, "cannot open robot file '" + spec.robot + "'");
+      } else {
+        diags.append({d});
+      }
     }
     return;
   }
@@ -280,7 +301,7 @@ LoadResult<CaseFile> loadCaseText(const std::string& path, const std::string& te
       out.cases.push_back(std::move(rc));
     }
   }
-  if (!diags.empty()) return LoadResult<CaseFile>::failure(diags.take());
+  if (!diags.empty()) return LoadResult<CaseFile>::failure(withoutRepeats(diags.take()));
   return LoadResult<CaseFile>::success(std::move(out));
 }
 
@@ -380,7 +401,7 @@ LoadResult<SweepFile> loadSweepText(const std::string& path, const std::string& 
       out.runs.push_back(std::move(run));
     }
   }
-  if (!diags.empty()) return LoadResult<SweepFile>::failure(diags.take());
+  if (!diags.empty()) return LoadResult<SweepFile>::failure(withoutRepeats(diags.take()));
   return LoadResult<SweepFile>::success(std::move(out));
 }
 
