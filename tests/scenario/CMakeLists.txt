@@ -84,12 +84,12 @@ set_tests_properties(scenario.chavin_l1_past_blockage scenario.chavin_l2_passes_
 # Navigation Competition"): all four obstacles passed, the goal (9.5 m) reached
 # in under 180 s of simulated time (practice runs: under three minutes), no
 # cylinder knocked over and at least one displaced (one was always slid out of
-# the way). One run, about 4.5 min of CPU.
+# the way). One run, 13-19 min of CPU on a 2-core CI machine (0.13x real time; the speed issue).
 add_test(NAME scenario.robosoft_course_shipped_script
          COMMAND sh ${SCENE_CHECK} ${VINESIM} ${COURSE} 180 ${OUT}/robosoft
                  "goal_reached >= 1" "sim_time_s < 180" "passed:sand_pit >= 1" "passed:aperture >= 1"
                  "passed:stairs >= 1" "passed:cylinders >= 1" "knocked_over:cylinders <= 0"
                  "displaced:cylinders >= 1")
 # COST: ctest starts the longest tests first in a parallel run (a fresh build has no timing history), so that
-# they overlap with the short ones.
-set_tests_properties(scenario.robosoft_course_shipped_script PROPERTIES TIMEOUT 900 LABELS long COST 1000)
+# they overlap with the short ones. The timeout leaves room above the 770 s measured on a fresh CI machine.
+set_tests_properties(scenario.robosoft_course_shipped_script PROPERTIES TIMEOUT 1500 LABELS long COST 1000)
