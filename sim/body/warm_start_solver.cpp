@@ -118,11 +118,6 @@ btScalar WarmStartSolver::solveGroupCacheFriendlySetup(btCollisionObject** bodie
   return r;
 }
 
-bool WarmStartSolver::inChain(int body) const {
-  return std::any_of(block_.begin(), block_.end(),
-                     [body](const BlockJoint& bj) { return bj.body[0] == body || bj.body[1] == body; });
-}
-
 WarmStartSolver::Vector6 WarmStartSolver::bodyVelocity(int body) const {
   const btSolverBody& b = m_tmpSolverBodyPool[body];
   Vector6 v;
@@ -290,29 +285,17 @@ void WarmStartSolver::buildTipContacts() {
     const btSolverConstraint& row = m_tmpSolverContactConstraintPool[i];
     const bool tip_is_a = row.m_solverBodyIdA == tip_body;
     if (!tip_is_a && row.m_solverBodyIdB != tip_body) continue;
-    const int other_id = tip_is_a ? row.m_solverBodyIdB : row.m_solverBodyIdA;
-    const btSolverBody& other = m_tmpSolverBodyPool[other_id];
-    const bool other_dynamic = other.m_originalBody != nullptr && !other.m_originalBody->isStaticObject();
-    // A dynamic body joins the small problem with its own mobility (a pushed cylinder: left to PGS, the tip traded
-    // only its own mass x speed of impulse with it per iteration, and at 2 ms the pushed cylinders stopped
-    // sliding); another piece of the chain would need the chain's response at that piece too, and stays with PGS.
-    if (other_dynamic && inChain(other_id)) continue;
+    const btSolverBody& other = m_tmpSolverBodyPool[tip_is_a ? row.m_solverBodyIdB : row.m_solverBodyIdA];
+    if (other.m_originalBody != nullptr && !other.m_originalBody->isStaticObject()) continue;
+    const btVector3& n = tip_is_a ? row.m_contactNormal1 : row.m_contactNormal2;
+    const btVector3& rxn = tip_is_a ? row.m_relpos1CrossNormal : row.m_relpos2CrossNormal;
+    const btVector3& ang = tip_is_a ? row.m_angularComponentA : row.m_angularComponentB;
+    const btVector3 dv = n * tip.m_invMass * tip.m_linearFactor;  // as btSolverBody::internalApplyImpulse
+    const btVector3 dw = ang * tip.m_angularFactor;
     TipContact c;
     c.row = i;
-    const auto rows = [&](bool side_a, const btSolverBody& body, Vector6& jacobian, Vector6& mobility) {
-      const btVector3& n = side_a ? row.m_contactNormal1 : row.m_contactNormal2;
-      const btVector3& rxn = side_a ? row.m_relpos1CrossNormal : row.m_relpos2CrossNormal;
-      const btVector3& ang = side_a ? row.m_angularComponentA : row.m_angularComponentB;
-      const btVector3 dv = n * body.m_invMass * body.m_linearFactor;  // as btSolverBody::internalApplyImpulse
-      const btVector3 dw = ang * body.m_angularFactor;
-      jacobian << n.x(), n.y(), n.z(), rxn.x(), rxn.y(), rxn.z();
-      mobility << dv.x(), dv.y(), dv.z(), dw.x(), dw.y(), dw.z();
-    };
-    rows(tip_is_a, tip, c.jacobian, c.mobility);
-    if (other_dynamic) {
-      c.other = other_id;
-      rows(!tip_is_a, other, c.other_jacobian, c.other_mobility);
-    }
+    c.jacobian << n.x(), n.y(), n.z(), rxn.x(), rxn.y(), rxn.z();
+    c.mobility << dv.x(), dv.y(), dv.z(), dw.x(), dw.y(), dw.z();
     c.rhs = row.m_rhs / row.m_jacDiagABInv;
     c.compliance = row.m_cfm / row.m_jacDiagABInv;
     tip_contacts_.push_back(c);
@@ -336,13 +319,10 @@ void WarmStartSolver::buildTipContacts() {
     const Vector6 free = tip_contacts_[static_cast<std::size_t>(j)].mobility + sliding.mobility[1] * x[mj];
     const double hold = x[mj][motor_row_] / motor_x[motor_row_];
     const Vector6 held = free - hold * (sliding.mobility[1] * motor_x);
-    const TipContact& cj = tip_contacts_[static_cast<std::size_t>(j)];
     for (int i = 0; i < m; ++i) {
-      const TipContact& ci = tip_contacts_[static_cast<std::size_t>(i)];
-      // The other body's own response: contacts on the same dynamic body couple through it.
-      const double other = (ci.other >= 0 && ci.other == cj.other) ? ci.other_jacobian.dot(cj.other_mobility) : 0.0;
-      delassus_free_(i, j) = ci.jacobian.dot(free) + other;
-      delassus_held_(i, j) = ci.jacobian.dot(held) + other;
+      const Vector6& g = tip_contacts_[static_cast<std::size_t>(i)].jacobian;
+      delassus_free_(i, j) = g.dot(free);
+      delassus_held_(i, j) = g.dot(held);
     }
   }
   for (int i = 0; i < m; ++i) {
@@ -366,7 +346,6 @@ void WarmStartSolver::solveTipContacts() {
     for (int i = 0; i < m; ++i) {
       const TipContact& c = tip_contacts_[static_cast<std::size_t>(i)];
       q[i] = c.rhs - c.compliance * lambda[i] - c.jacobian.dot(v);
-      if (c.other >= 0) q[i] -= c.other_jacobian.dot(bodyVelocity(c.other));
     }
     return Eigen::VectorXd(q + d * lambda);
   };
@@ -380,12 +359,6 @@ void WarmStartSolver::solveTipContacts() {
       const Vector6 dv = c.mobility * dl[j];
       tip.m_deltaLinearVelocity += btVector3(dv[0], dv[1], dv[2]);
       tip.m_deltaAngularVelocity += btVector3(dv[3], dv[4], dv[5]);
-      if (c.other >= 0) {
-        btSolverBody& other = m_tmpSolverBodyPool[c.other];
-        const Vector6 dvo = c.other_mobility * dl[j];
-        other.m_deltaLinearVelocity += btVector3(dvo[0], dvo[1], dvo[2]);
-        other.m_deltaAngularVelocity += btVector3(dvo[3], dvo[4], dvo[5]);
-      }
       const std::vector<Vector6>& x = tip_response_[static_cast<std::size_t>(j)];
       const double hold = held ? x[mj][motor_row_] / motor_x[motor_row_] : 0.0;
       for (std::size_t k = 0; k < block_.size(); ++k) tip_dx_[k] += dl[j] * (x[k] - hold * motor_response_[k]);

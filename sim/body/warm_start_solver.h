@@ -1,7 +1,7 @@
 // WarmStartSolver: Bullet's sequential-impulse (PGS) solver in which the VineJoint rows of the chain are solved
 // exactly, as one block-tridiagonal system (block LDL^T, O(N)), inside every iteration, warm-started from the last
-// step. The normal rows of the tip's contacts with static geometry and with dynamic bodies form one small LCP
-// solved with the whole chain responding; friction rows stay with PGS and are projected onto the Coulomb cone
+// step. The normal rows of the tip's contacts with static geometry form one small LCP solved with the whole chain
+// responding; friction rows stay with PGS and are projected onto the Coulomb cone
 // after every iteration. The fixed point of every row is the one PGS converges to: only convergence changes.
 // Why, and the measurements: docs/design/solver.md.
 // Units: Bullet's solver units (impulses [N s], velocities [m/s], [rad/s]).
@@ -77,7 +77,6 @@ class WarmStartSolver final : public btSequentialImpulseConstraintSolver {
   // x <- K^-1 x with the factorisation of buildChainBlock (x: one Vector6 per block joint).
   void solveInPlace(std::vector<Vector6>& x) const;
   Vector6 bodyVelocity(int body) const;
-  bool inChain(int body) const;  // whether solver body `body` is a piece of the chain block
   // Solver body id of the tip: body B of the sliding joint, which carries the growth motor (motor_joint_ >= 0).
   int tipBody() const { return block_[static_cast<std::size_t>(motor_joint_)].body[1]; }
 
@@ -96,9 +95,6 @@ class WarmStartSolver final : public btSequentialImpulseConstraintSolver {
     Vector6 mobility;    // velocity change of the tip per unit impulse, chain not responding
     double rhs = 0.0;    // rhs / jacDiagABInv (velocity units)
     double compliance = 0.0;  // cfm / jacDiagABInv
-    int other = -1;           // solver body id of the dynamic body touched; -1: static geometry
-    Vector6 other_jacobian = Vector6::Zero();  // on the other body: (normal, relpos x normal)
-    Vector6 other_mobility = Vector6::Zero();  // velocity change of the other body per unit impulse
   };
   std::vector<TipContact> tip_contacts_;
   std::vector<std::vector<Vector6>> tip_response_;  // per contact: joint impulse response -K^-1 J dv_tip (motor free)
