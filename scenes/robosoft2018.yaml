@@ -24,10 +24,9 @@ log_rate_hz: 100
 materials:
   - name: floor          # hall floor of Bagni Pancaldi [V venue]; smooth tiles/board [E]
     friction: 0.5
-  - name: sand           # dry fine sand [V sand]; granular-like: high friction, rolling loss, sinkage [E]
+  - name: sand           # dry fine sand [V sand]; granular-like: high friction, rolling loss [E]; sinking in is not modelled
     friction: 0.6
     rolling_friction: 0.1
-    sinkage_cm: 1.0
   - name: wood           # aperture panel and stairs: painted board [E]
     friction: 0.4
   - name: cardboard      # light cardboard/PVC tubes [E]

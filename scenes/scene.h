@@ -29,7 +29,6 @@ struct SurfaceMaterial {
   double friction = 0.5;          // Coulomb coefficient [-]
   double rolling_friction = 0.0;  // rolling-resistance coefficient [-] (sand: lost rolling energy)
   double restitution = 0.0;       // [-]
-  double sinkage_m = 0.0;         // how far a light load sinks in (granular surfaces) [m]
 };
 
 struct BoxShape { Eigen::Vector3d size_m = Eigen::Vector3d::Ones(); };  // full extents along local x, y, z [m]

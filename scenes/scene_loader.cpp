@@ -646,7 +646,7 @@ LoadResult<Scene> loadSceneText(const std::string& path, const std::string& text
   scene.log_rate_hz = r.quantity("log_rate", dim::frequency(), Need::Optional, Range::positive()).value_or(100.0);
 
   // Materials first: everything else refers to them by name.
-  scene.materials.push_back(SurfaceMaterial{"default", 0.5, 0.0, 0.0, 0.0});
+  scene.materials.push_back(SurfaceMaterial{"default", 0.5, 0.0, 0.0});
   const Node* mat_list = r.node("materials");
   if (mat_list != nullptr && !mat_list->isSequence()) diags.error(mat_list->mark, "scene: 'materials' must be a list");
   if (mat_list != nullptr && mat_list->isSequence()) {
@@ -657,7 +657,6 @@ LoadResult<Scene> loadSceneText(const std::string& path, const std::string& text
       sm.friction = m.number("friction", Need::Required, Range::nonNegative()).value_or(0.0);
       sm.rolling_friction = m.number("rolling_friction", Need::Optional, Range::nonNegative()).value_or(0.0);
       sm.restitution = m.number("restitution", Need::Optional, Range::fraction()).value_or(0.0);
-      sm.sinkage_m = m.quantity("sinkage", dim::length(), Need::Optional, Range::nonNegative()).value_or(0.0);
       m.finish();
       if (sm.name == "default") scene.materials.front() = sm;
       else scene.materials.push_back(sm);

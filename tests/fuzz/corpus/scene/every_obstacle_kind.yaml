@@ -9,7 +9,7 @@ control_period_s: 0.01
 log_rate_hz: 50
 materials:
   - {name: floor, friction: 0.5}
-  - {name: sand, friction: 0.6, rolling_friction: 0.1, restitution: 0.1, sinkage_mm: 5}
+  - {name: sand, friction: 0.6, rolling_friction: 0.1, restitution: 0.1}
 ground: {kind: plane, height_m: 0, material: floor}
 robot:
   preset: competition
