@@ -283,6 +283,18 @@ void Scenario::setProfiler(StepProfiler* profiler) {
   twin_->setProfiler(profiler);
 }
 
+// An everting robot leaves its body behind it: the whole robot is past a
+// gate only when its base and every piece of its body are (the rule that
+// gave the paper's robot half points where the base stood before the gate).
+bool Scenario::wholeBodyPast(const scenes::Gate& gate) const {
+  const VineBody& body = twin_->body().body();
+  if (!gate.isPast(scene_.robot_base.position_m)) return false;
+  for (int piece = 0; piece <= body.links(); ++piece) {
+    if (!gate.isPast(body.piecePosition(piece))) return false;
+  }
+  return true;
+}
+
 void Scenario::updateOutcomes() {
   const Eigen::Vector3d tip = twin_->body().body().tipPosition();
   const double t = twin_->time();
@@ -307,6 +319,7 @@ void Scenario::updateOutcomes() {
       }
     }
     w.was_past = past;
+    if (out.passed && !out.whole_body_passed) out.whole_body_passed = wholeBodyPast(o.pass->gate);
   }
   for (auto& tr : tracked_) {
     const auto& o = scene_.obstacles[tr->obstacle];
@@ -335,10 +348,10 @@ std::vector<scenes::ObstacleOutcome> Scenario::outcomes() const {
   }
   for (std::size_t i = 0; i < out.size(); ++i) {
     const auto& pass = scene_.obstacles[i].pass;
-    if (pass && pass->max_knocked_over >= 0 && out[i].knocked_over > pass->max_knocked_over) out[i].passed = false;
-    // The base never moves: an everting robot leaves its body behind, so
-    // the whole body never passes an obstacle (the paper's half points).
-    out[i].whole_body_passed = false;
+    if (pass && pass->max_knocked_over >= 0 && out[i].knocked_over > pass->max_knocked_over) {
+      out[i].passed = false;
+      out[i].whole_body_passed = false;
+    }
   }
   return out;
 }

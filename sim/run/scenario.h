@@ -105,6 +105,7 @@ class Scenario {
   void buildEnvironment();
   void buildPassWindows();
   void updateOutcomes();
+  bool wholeBodyPast(const scenes::Gate& gate) const;  // base and every body piece past it
   RunStatus decide();
 
   const scenes::Scene& scene_;
