@@ -63,48 +63,116 @@ TEST(BodySim, EversionLeavesGrownLinksInPlace) {
   EXPECT_LT(worst, 1e-3);
 }
 
-// Straight cantilever under self-weight, no ground: collapses (a kink at the root) at a length within 30 % of
-// L_c = sqrt(2 pi p R^3 / w) (notes 5), and L_c scales as sqrt(p).
-double collapseLength(double p_pa) {
-  VineSimConfig c = config(0.025, 0.3, true, 10.0);
+// Straight cantilever under self-weight, no ground: the length at which the root's moment reaches 0.95 M_c (the
+// law's plateau: the root kinks), grown in Bullet, against the same-law elastica solved here. Both use one criterion
+// (the root at 0.95 M_c), so the comparison is of the body's sag and moment, not of a curvature threshold.
+struct Cantilever {
+  double length_m = 0.0;   // grown length when the root reached the criterion (or 4 m, the test's limit) [m]
+  double tip_drop_m = 0.0;  // tip below the root then [m]
+};
+
+Cantilever collapseLength(double p_pa, double link_length_m) {
+  VineSimConfig c = config(link_length_m, 0.3, true, 10.0);
   c.freeze.enabled = false;
   VineSim sim(c);
-  const model::BendingLaw law(c.robot);
-  // Kink: the root joint's curvature has gone where the law gives 0.95 M_c (the plateau); found by bisection.
-  double lo = 0.0, hi = 1e4;
-  for (int i = 0; i < 100; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    (law.moment(mid, p_pa) < 0.95 * law.collapseMoment(p_pa) ? lo : hi) = mid;
-  }
-  const double kink = hi;
+  const double m_c = model::BendingLaw(c.robot).collapseMoment(p_pa);
+  const double piece_weight_n = model::evertedMassPerLength(c.robot) * 9.81 * link_length_m;
+  // The weight's moment about the root (the base, x = 0) from where the pieces are.
+  const auto root_moment = [&] {
+    double m = 0.0;
+    for (int i = 0; i <= sim.body().links(); ++i) m += piece_weight_n * sim.body().piecePosition(i).x();
+    return m;
+  };
   const BodyInputs in = inputs(0.2, p_pa);
   run(sim, BodyInputs{0.0, p_pa, {}}, 0.5);
-  while (sim.body().grownLength() < 4.0) {
-    run(sim, in, 0.05);
-    if (sim.body().jointCurvature(0).norm() > kink) break;
-  }
-  const Eigen::Vector3d tip = sim.body().tipPosition();
-  std::printf("cantilever p=%.0f: kink curvature %.2f /m at L=%.3f m, tip (%.3f, %.3f, %.3f)\n", p_pa, kink,
-              sim.body().grownLength(), tip.x(), tip.y(), tip.z());
-  return sim.body().grownLength();
+  while (sim.body().grownLength() < 4.0 && root_moment() < 0.95 * m_c) run(sim, in, 0.05);
+  return {sim.body().grownLength(), 10.0 - sim.body().tipPosition().z()};
 }
 
-// Run at 8 and 4 kPa: at 14 kPa the model's pre-wrinkle stiffness (EI_eff ~ 0.5 N m^2) lets the body sag so far
-// before the root wrinkles fully that it hangs rather than kinks (simulated 3.06 m = 1.70 L_c, reported to the
-// lead); L_c assumes a straight beam, which holds at the lower pressures' shorter lengths.
-TEST(BodySim, CantileverCollapsesNearAnalyticLength) {
+// The planar elastica of a clamped, horizontal cantilever of length L under its weight w, with the body's own
+// moment law M(kappa): from the free tip (M = 0) to the root, dM/ds = -w (L - s) cos(theta) (the weight beyond s
+// about s) and dtheta/ds = kappa(M) (theta the slope below horizontal); the tip's slope is shot for theta(0) = 0.
+// Returns the root moment [N m], and the tip's drop [m] through *drop.
+double elasticaRootMoment(const model::BendingLaw& law, double p_pa, double w_npm, double length_m, double* drop) {
+  const double m_c = law.collapseMoment(p_pa);
+  const auto curvature = [&](double m) {  // inverse of the monotone law, below its plateau
+    double k_lo = 0.0, k_hi = 1e4;
+    if (m >= m_c) return k_hi;
+    for (int i = 0; i < 60; ++i) {
+      const double mid = 0.5 * (k_lo + k_hi);
+      (law.moment(mid, p_pa) < m ? k_lo : k_hi) = mid;
+    }
+    return 0.5 * (k_lo + k_hi);
+  };
+  constexpr int kSteps = 400;
+  const double ds = length_m / kSteps;
+  // From the tip with slope theta_tip: returns the root's slope; fills the root moment and the drop.
+  const auto shoot = [&](double theta_tip, double* root_moment, double* tip_drop) {
+    double theta = theta_tip, m = 0.0, z = 0.0;  // z: height of the tip above the point reached
+    for (int i = kSteps; i > 0; --i) {
+      const double s = i * ds;
+      // Midpoint rule: the moment's rate at the half step, then the slope's.
+      const double m_half = m + 0.5 * ds * w_npm * (length_m - s) * std::cos(theta);
+      const double theta_half = theta - 0.5 * ds * curvature(m_half);
+      m += ds * w_npm * (length_m - (s - 0.5 * ds)) * std::cos(theta_half);
+      z -= ds * std::sin(theta_half);
+      theta -= ds * curvature(m_half);
+    }
+    *root_moment = m;
+    *tip_drop = -z;
+    return theta;
+  };
+  double t_lo = 0.0, t_hi = 0.5 * std::numbers::pi, m = 0.0, z = 0.0;
+  for (int i = 0; i < 40; ++i) {
+    const double mid = 0.5 * (t_lo + t_hi);
+    (shoot(mid, &m, &z) < 0.0 ? t_lo : t_hi) = mid;
+  }
+  shoot(0.5 * (t_lo + t_hi), &m, &z);
+  *drop = z;
+  return m;
+}
+
+// The length at which the elastica's root moment reaches 0.95 M_c (bisection on L; the root moment grows with L).
+Cantilever elasticaCollapseLength(double p_pa) {
+  const model::RobotDescription d = model::competitionRobot();
+  const model::BendingLaw law(d);
+  const double w = model::evertedMassPerLength(d) * 9.81;
+  double lo = 0.0, hi = 10.0, drop = 0.0;
+  for (int i = 0; i < 30; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (elasticaRootMoment(law, p_pa, w, mid, &drop) < 0.95 * law.collapseMoment(p_pa) ? lo : hi) = mid;
+  }
+  elasticaRootMoment(law, p_pa, w, hi, &drop);
+  return {hi, drop};
+}
+
+// At 14, 8 and 4 kPa the Bullet body's collapse length is within 15 % of the same-law elastica's (issue 12), and
+// the elastica itself sits above the straight beam's sqrt(0.95) L_c, L_c = sqrt(2 pi p R^3 / w) (notes 5), because
+// the sagging body shortens its own lever arm.
+TEST(BodySim, CantileverCollapsesAtTheSameLawElastica) {
   const model::RobotDescription d = model::competitionRobot();
   const double w = model::evertedMassPerLength(d) * 9.81;
-  const double l14 = collapseLength(8e3);
-  const double l7 = collapseLength(4e3);
-  const double lc14 = model::collapseLengthSelfWeight(8e3, d.body_radius_m, w);
-  const double lc7 = model::collapseLengthSelfWeight(4e3, d.body_radius_m, w);
-  std::printf("L_c analytic %.3f / %.3f m, simulated %.3f / %.3f m, ratio %.3f (sqrt 2 = 1.414)\n", lc14, lc7, l14,
-              l7, l14 / l7);
-  EXPECT_NEAR(l14 / lc14, 1.0, 0.3);  // 30 %: issue 3 (sag shortens the lever arm, the law nears M_c slowly)
-  EXPECT_NEAR(l7 / lc7, 1.0, 0.3);
-  // sqrt(p) scaling: p doubles, L_c grows by sqrt 2; 15 % because both lengths carry the sag error above.
-  EXPECT_NEAR(l14 / l7, std::sqrt(2.0), 0.15 * std::sqrt(2.0));
+  for (double p : {14e3, 8e3, 4e3}) {
+    const Cantilever sim = collapseLength(p, 0.025);
+    const Cantilever ela = elasticaCollapseLength(p);
+    const double lc = model::collapseLengthSelfWeight(p, d.body_radius_m, w);
+    std::printf("cantilever %4.1f kPa: Bullet %.3f m (tip drop %.3f m), elastica %.3f m (drop %.3f m), "
+                "straight L_c %.3f m\n", p / 1e3, sim.length_m, sim.tip_drop_m, ela.length_m, ela.tip_drop_m, lc);
+    EXPECT_NEAR(sim.length_m / ela.length_m, 1.0, 0.15) << p << " Pa";
+    EXPECT_GT(ela.length_m, std::sqrt(0.95) * lc) << p << " Pa";
+  }
+}
+
+// The collapse length does not depend on the link length: 1.25, 2.5 and 5 cm links agree within 10 % (issue 12).
+TEST(BodySim, CantileverCollapseIsLinkLengthIndependent) {
+  for (double p : {14e3, 4e3}) {
+    const double reference = collapseLength(p, 0.025).length_m;
+    for (double link : {0.0125, 0.05}) {
+      const double l = collapseLength(p, link).length_m;
+      std::printf("cantilever %4.1f kPa, %.2f cm links: %.3f m (2.5 cm: %.3f m)\n", p / 1e3, link * 100, l, reference);
+      EXPECT_NEAR(l / reference, 1.0, 0.10) << p << " Pa, " << link << " m links";
+    }
+  }
 }
 
 // Mean |curvature| over the everted joints after the body has come to rest without gravity.
