@@ -14,6 +14,7 @@
 // pre-tension loses.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -39,6 +40,7 @@ struct SteerResult {
   double tip_lateral_m = 0.0;      // tip displacement across the body axis (toward the actuator) [m]
   double tip_motion_m = 0.0;       // |tip displacement| [m]
   double steered_length_m = 0.0;   // distal length that moved by more than 10 % of the tip's motion [m]
+  double bent_length_m = 0.0;      // distal length whose joints bent by more than 5 % of the most bent joint [m]
   double proximal_motion_m = 0.0;  // largest displacement of any piece proximal of the steered length [m]
   double predicted_m = 0.0;        // closed form s* [m]
 };
@@ -69,6 +71,8 @@ SteerResult steerOnFloor(const SteerCase& sc) {
   const int pieces = sim.body().links() + 1;  // links, then the tip body
   std::vector<Eigen::Vector3d> start;
   for (int i = 0; i < pieces; ++i) start.push_back(sim.body().piecePosition(i));
+  std::vector<Eigen::Vector2d> start_bend;
+  for (int j = 0; j < pieces; ++j) start_bend.push_back(sim.body().jointCurvature(j));
   in.actuator_pressure_pa = {sc.p_a_pa, 0.0, 0.0};
   run(10.0);
 
@@ -84,11 +88,22 @@ SteerResult steerOnFloor(const SteerCase& sc) {
   }
   // Arc length from that piece to the tip: the body was straight along +x, so the settled x positions are it.
   r.steered_length_m = boundary < 0 ? sc.length_m : start.back().x() - start[static_cast<std::size_t>(boundary)].x();
+  // By bending: the closed form's steered part bends most at the tip and not at all at s*, where the friction
+  // moment has taken the whole actuator moment; the held body only shifts. Joint j is j links from the base.
+  std::vector<double> bend;
+  for (int j = 0; j < pieces; ++j) {
+    bend.push_back((sim.body().jointCurvature(j) - start_bend[static_cast<std::size_t>(j)]).norm());
+  }
+  const double peak = *std::max_element(bend.begin(), bend.end());
+  int first_bent = pieces - 1;
+  while (first_bent > 0 && !(bend[static_cast<std::size_t>(first_bent - 1)] < 0.05 * peak)) --first_bent;
+  r.bent_length_m = sc.length_m - first_bent * c.robot.link_length_m;
   const double w = model::evertedMassPerLength(c.robot) * 9.81;
   r.predicted_m = model::frictionLimitedSteeredLength(c.robot, sc.p_a_pa, kBodyPressurePa, in.tail_tension_n, sc.mu, w);
   std::printf("L = %.0f m, p_a = %.0f Pa, mu = %.2f, w = %.3f N/m, h = %.0f ms: tip lateral %.3f m (|move| %.3f), "
-              "steered %.2f m (closed form %.2f), proximal body moved <= %.3f m\n", sc.length_m, sc.p_a_pa, sc.mu, w,
-              1e3 * sc.h_s, r.tip_lateral_m, r.tip_motion_m, r.steered_length_m, r.predicted_m, r.proximal_motion_m);
+              "steered %.2f m (closed form %.2f), proximal body moved <= %.3f m, bent %.2f m\n", sc.length_m, sc.p_a_pa,
+              sc.mu, w, 1e3 * sc.h_s, r.tip_lateral_m, r.tip_motion_m, r.steered_length_m, r.predicted_m,
+              r.proximal_motion_m, r.bent_length_m);
   return r;
 }
 
@@ -176,6 +191,21 @@ TEST(SteerableLength, SameDistalLengthAtEveryBodyLength) {
     mean_lateral += r.tip_lateral_m / 4.0;
   }
   for (const SteerResult& r : results) EXPECT_NEAR(r.tip_lateral_m / mean_lateral, 1.0, 0.25);
+}
+
+// The proximal body "tends to remain fixed": beyond the closed form's s* the body does not bend, it only shifts.
+// Disabled, an open miss (issue 12's note): at 1 kPa on 2, 4, 6 and 8 m bodies the joints bend by more than 5 % of
+// the most bent one over 2.0, 3.15, 4.2 and 4.2 m from the tip (closed form 1.40 m), the curvature falling about
+// linearly from the tip toward the base, and the proximal curvature keeps growing for > 50 s (a 3 m body: 0.04 ->
+// 0.11 1/m at the base between 10 and 50 s of steering, toward the free curvature 0.25 1/m); the displacement
+// criterion above reads 1.2-1.4 m because bending near the base moves little. docs/design/steering.md, "The held body creeps".
+TEST(SteerableLength, DISABLED_HeldBodyDoesNotBend) {
+  for (double length : {2.0, 4.0, 6.0, 8.0}) {
+    SteerCase c;
+    c.length_m = length;
+    const SteerResult r = steerOnFloor(c);
+    EXPECT_NEAR(r.bent_length_m / r.predicted_m, 1.0, 0.3) << length << " m";
+  }
 }
 
 // The 5 ms step of these tests against 1 ms on one case: the steered length and the tip's motion agree within 15 %
