@@ -142,7 +142,7 @@ add_test(NAME cli.obstacle_overlapping_the_base_is_bad_input
 add_test(NAME cli.obstacle_beside_the_base_is_accepted
          COMMAND sh ${EXPECT} 0 "" "" ${VINESIM} validate ${DATA}/base_touches_obstacle.yaml)
 add_test(NAME cli.base_in_the_ground_is_bad_input
-         COMMAND sh ${EXPECT} 2 "=${COURSE}:44:5: error: robot base: the robot's first 0.1 m of body (radius 0.025 m) out of the base starts below the ground (its axis 0.1 m under it; at least 0.0125 m above it needed)" ""
+         COMMAND sh ${EXPECT} 2 "=${COURSE}:43:5: error: robot base: the robot's first 0.1 m of body (radius 0.025 m) out of the base starts below the ground (its axis 0.1 m under it; at least 0.0125 m above it needed)" ""
                  ${VINESIM} run ${COURSE} --set robot.base.position_m.2=-0.1 --quiet --out ${OUT})
 add_test(NAME cli.teleop_keyframes_out_of_order_is_bad_input
          COMMAND sh ${EXPECT} 2 "=${DATA}/teleop_out_of_order.yaml:7:5: error: keyframe 3: t_s 3 must be later than the previous keyframe's 5" ""
