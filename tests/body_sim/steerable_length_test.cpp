@@ -34,6 +34,7 @@ struct SteerCase {
   double p_a_pa = 1e3;            // actuator 0 (horizontal) pressure [Pa]
   double mu = 0.5;                // floor-body Coulomb coefficient (vine links carry 1: Bullet multiplies)
   double h_s = 5e-3;              // physics step [s]
+  double link_length_m = 0.025;   // discretisation [m]
 };
 
 struct SteerResult {
@@ -56,6 +57,7 @@ double holdingTension(const model::RobotDescription& d) {
 SteerResult steerOnFloor(const SteerCase& sc) {
   VineSimConfig c;
   c.robot = model::competitionRobot();
+  c.robot.link_length_m = sc.link_length_m;
   c.initial_length_m = sc.length_m;
   c.base_position_m = Eigen::Vector3d(0.0, 0.0, c.robot.body_radius_m);
   VineSim sim(c);
@@ -205,6 +207,19 @@ TEST(SteerableLength, DISABLED_HeldBodyDoesNotBend) {
     c.length_m = length;
     const SteerResult r = steerOnFloor(c);
     EXPECT_NEAR(r.bent_length_m / r.predicted_m, 1.0, 0.3) << length << " m";
+  }
+}
+
+// The discretisation is a numerical choice: 1.25 and 5 cm links steer the tip as far as 2.5 cm links, within 10 %
+// (issue 12). Disabled, an open miss: on a 3 m body at 1 kPa the tip moved 0.38 / 0.48 / 0.81 m sideways in 10 s
+// at 1.25 / 2.5 / 5 cm links (docs/design/steering.md, "The held body creeps").
+TEST(SteerableLength, DISABLED_TipMotionIsLinkLengthIndependent) {
+  SteerCase c;
+  c.length_m = 3.0;
+  const double reference = steerOnFloor(c).tip_lateral_m;
+  for (double link : {0.0125, 0.05}) {
+    c.link_length_m = link;
+    EXPECT_NEAR(steerOnFloor(c).tip_lateral_m / reference, 1.0, 0.1) << link << " m links";
   }
 }
 
