@@ -1,7 +1,9 @@
 #include "scenes/isolated_call.h"
 
+#include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
+#include <sys/resource.h>
 #include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -10,6 +12,7 @@
 #include <cerrno>
 #include <chrono>
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <limits>
 
@@ -96,13 +99,31 @@ Transfer readMessage(int fd, std::string& out, Clock::time_point deadline) {
   return readUntil(fd, out, static_cast<std::size_t>(n), deadline);
 }
 
-// Forks a child that runs body() on its end `child_end` of a socket pair and
-// leaves with body's exit code (kWorkThrew when it throws); returns its pid,
-// or -1 with errno set.
-pid_t startChild(int child_end, int parent_end, const std::function<int()>& body) {
+// The address space this process has mapped [B] (/proc/self/statm), or 0.
+std::uint64_t mappedBytes() {
+  const int fd = ::open("/proc/self/statm", O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return 0;
+  char text[64] = {};
+  const ssize_t n = ::read(fd, text, sizeof text - 1);
+  ::close(fd);
+  if (n <= 0) return 0;
+  return std::strtoull(text, nullptr, 10) * static_cast<std::uint64_t>(::sysconf(_SC_PAGESIZE));
+}
+
+// Forks a child that may map memory_limit_bytes more than this process,
+// runs body() on its end `child_end` of a socket pair and leaves with body's
+// exit code (kWorkThrew when it throws); returns its pid, or -1 with errno
+// set.
+pid_t startChild(int child_end, int parent_end, std::uint64_t memory_limit_bytes, const std::function<int()>& body) {
   const pid_t pid = ::fork();
   if (pid != 0) return pid;
   ::close(parent_end);
+  // Counted from what the fork inherited: a sanitizer's shadow memory and a
+  // sweep's thread stacks are mapped already, and stay allowed.
+  if (const std::uint64_t mapped = mappedBytes(); mapped > 0) {
+    const rlimit memory{mapped + memory_limit_bytes, mapped + memory_limit_bytes};
+    ::setrlimit(RLIMIT_AS, &memory);
+  }
   // A crash of the work kills the child by its signal, which the parent
   // reports; the parent's own crash handlers (a fuzzer's) must not run
   // here and report the parent as crashed.
@@ -142,12 +163,13 @@ std::string timedOut(double time_limit_s) { return "did not finish within " + nu
 
 }  // namespace
 
-IsolatedResult runIsolated(const std::function<std::string()>& work, double time_limit_s) {
+IsolatedResult runIsolated(const std::function<std::string()>& work, double time_limit_s,
+                           std::uint64_t memory_limit_bytes) {
   int fds[2];
   if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, fds) != 0) {
     return {std::nullopt, std::string("cannot create a socket pair: ") + std::strerror(errno)};
   }
-  const pid_t pid = startChild(fds[1], fds[0], [&] {
+  const pid_t pid = startChild(fds[1], fds[0], memory_limit_bytes, [&] {
     return writeAll(fds[1], work(), kNever) == Transfer::kDone ? 0 : kPipeFailed;
   });
   const int fork_errno = errno;
@@ -166,7 +188,8 @@ IsolatedResult runIsolated(const std::function<std::string()>& work, double time
   return {std::move(output), ""};
 }
 
-IsolatedServer::IsolatedServer(std::function<std::string(const std::string&)> serve) : serve_(std::move(serve)) {}
+IsolatedServer::IsolatedServer(std::function<std::string(const std::string&)> serve, std::uint64_t memory_limit_bytes)
+    : serve_(std::move(serve)), memory_limit_bytes_(memory_limit_bytes) {}
 
 IsolatedServer::~IsolatedServer() { static_cast<void>(stop(false)); }
 
@@ -186,7 +209,7 @@ IsolatedResult IsolatedServer::call(const std::string& request, double time_limi
       return {std::nullopt, std::string("cannot create a socket pair: ") + std::strerror(errno)};
     }
     const int child_end = fds[1];
-    const pid_t pid = startChild(child_end, fds[0], [this, child_end] {
+    const pid_t pid = startChild(child_end, fds[0], memory_limit_bytes_, [this, child_end] {
       while (true) {
         std::string req;
         if (readMessage(child_end, req, kNever) != Transfer::kDone) return 0;  // no more requests

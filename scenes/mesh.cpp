@@ -207,13 +207,21 @@ std::string headerProblem(std::string_view head, std::uint64_t file_size, bool p
   return glbHeaderProblem(head, file_size, name);
 }
 
-MeshLoad answerOf(const IsolatedResult& r, const std::string& name) {
+// The reader's answer; assimp reports an allocation that the child's memory
+// bound refused as its error "std::bad_alloc", which is told with the bound.
+MeshLoad answerOf(const IsolatedResult& r, const std::string& name, std::uint64_t memory_limit_bytes) {
   if (!r.output) return {std::nullopt, "cannot read mesh '" + name + "': the reader (assimp) " + r.error};
-  return decode(*r.output, name);
+  MeshLoad load = decode(*r.output, name);
+  if (load.error == "cannot read mesh: std::bad_alloc") {
+    load.error = "cannot read mesh '" + name + "': the reader (assimp) needs more than the " +
+                 num(static_cast<double>(memory_limit_bytes) / (1 << 30)) + " GB of memory a mesh read may take";
+  }
+  return load;
 }
 
 MeshLoad readIsolated(const std::function<MeshLoad()>& read, const std::string& name, double time_limit_s) {
-  return answerOf(runIsolated([&read] { return encode(read()); }, time_limit_s), name);
+  return answerOf(runIsolated([&read] { return encode(read()); }, time_limit_s, kMeshReadMemoryBytes), name,
+                  kMeshReadMemoryBytes);
 }
 
 // assimp's format hint: the extension without its dot.
@@ -285,13 +293,14 @@ MeshLoad loadTriangleMeshFromMemory(const void* data, std::size_t size, const st
   return readIsolated([&] { return importFromMemory(data, size, hint, name, scale); }, name, time_limit_s);
 }
 
-MeshReaderProcess::MeshReaderProcess() : server_(serveMeshRequest) {}
+MeshReaderProcess::MeshReaderProcess(std::uint64_t memory_limit_bytes)
+    : server_(serveMeshRequest, memory_limit_bytes), memory_limit_bytes_(memory_limit_bytes) {}
 
 MeshLoad MeshReaderProcess::read(const void* data, std::size_t size, const std::string& extension,
                                  const std::string& name, double scale, double time_limit_s) {
   const std::string hint = formatHint(extension);
   if (std::string problem = headerProblemInMemory(data, size, hint, name); !problem.empty()) return {std::nullopt, problem};
-  return answerOf(server_.call(meshRequest(data, size, hint, name, scale), time_limit_s), name);
+  return answerOf(server_.call(meshRequest(data, size, hint, name, scale), time_limit_s), name, memory_limit_bytes_);
 }
 
 }  // namespace vine::scenes

@@ -10,6 +10,7 @@
 // run read arbitrary files.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -43,12 +44,14 @@ bool isSupportedMeshExtension(const std::string& path);
 // read, has no triangles, or has a vertex that is not finite (NaN or inf in
 // the file, or a finite value that the scale overflows). assimp reads the
 // file in a child process (isolated_call.h), so a file that hangs or crashes
-// it is an error too, after at most time_limit_s [s].
+// it is an error too, after at most time_limit_s [s], and so is one for
+// which assimp wants more than kMeshReadMemoryBytes of memory.
 struct MeshLoad {
   std::optional<TriangleMesh> mesh;
   std::string error;
 };
 inline constexpr double kMeshReadLimitS = 60.0;  // a 10^6-triangle OBJ reads in about 2 s here
+inline constexpr std::uint64_t kMeshReadMemoryBytes = std::uint64_t{4} << 30;  // [B] beyond vinesim's own
 MeshLoad loadTriangleMesh(const std::string& path, double scale, double time_limit_s = kMeshReadLimitS);
 
 // The same from bytes in memory; `extension` (".obj", ".stl", ...) tells
@@ -60,16 +63,18 @@ MeshLoad loadTriangleMeshFromMemory(const void* data, std::size_t size, const st
 // messages, but assimp runs in one child process for call after call (a new
 // one after a crash or a time-out: IsolatedServer), not one per call. For the
 // mesh fuzz harness, whose 10^6 reads would otherwise cost a fork and an exit
-// each. What one read leaves in assimp's state meets the next.
+// each. What one read leaves in assimp's state meets the next; the memory
+// bound is the child's, for all its reads.
 class MeshReaderProcess {
  public:
-  MeshReaderProcess();
+  explicit MeshReaderProcess(std::uint64_t memory_limit_bytes = kMeshReadMemoryBytes);
   MeshLoad read(const void* data, std::size_t size, const std::string& extension, const std::string& name,
                 double scale, double time_limit_s);
   int processesStarted() const { return server_.childrenStarted(); }
 
  private:
   IsolatedServer server_;
+  std::uint64_t memory_limit_bytes_;
 };
 
 }  // namespace vine::scenes

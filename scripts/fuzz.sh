@@ -36,7 +36,8 @@ cmake --build build-fuzz -j"${VINESIM_JOBS:-2}" --target "${targets[@]}"
 
 # final_stat NAME LOG: libFuzzer's final statistic NAME in LOG (0 when absent).
 final_stat() { grep -o "stat::$1: *[0-9]*" "$2" | grep -o '[0-9]*$' | tail -1 || echo 0; }
-export ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1
+# allocator_may_return_null: an allocation over a reader child's memory bound fails as glibc's would (scenes/isolated_call.h).
+export ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1 UBSAN_OPTIONS=print_stacktrace=1
 
 report=build-fuzz/report.txt
 : > "$report"

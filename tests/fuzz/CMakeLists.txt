@@ -14,7 +14,8 @@ target_link_libraries(fuzz_smoke_driver PRIVATE vinesim::options)
 
 foreach(h ${VINESIM_FUZZ_HARNESSES})
   # Seed lines marked "# long" are left to the long campaigns (seeds/scene.txt).
-  file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/seeds/${h}.txt seeds REGEX "^[^#]")
+  file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/seeds/${h}.txt seeds REGEX "^[^#]" ENCODING UTF-8)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/seeds/${h}.txt)
   list(FILTER seeds EXCLUDE REGEX "# long")
   list(TRANSFORM seeds PREPEND ${PROJECT_SOURCE_DIR}/)
   add_executable(fuzz_smoke_${h} ${h}_fuzz.cpp $<TARGET_OBJECTS:fuzz_smoke_driver>)

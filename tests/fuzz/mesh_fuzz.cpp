@@ -10,10 +10,14 @@
 // through a MeshReaderProcess: assimp runs in one child process for read
 // after read, not in a fresh one per read (a fork and an exit per read cost
 // 20-70 times the read), and a file that hangs or crashes assimp is an error
-// of the loader, after which the next read starts a new child. A child that
-// ends with an exit status instead (a sanitizer's report: ASan and UBSan
-// exit with 1) fails the harness, so that the fuzzer keeps the input. At
-// exit the harness prints how many reads assimp crashed or hung on.
+// of the loader, after which the next read starts a new child. The child's
+// memory bound is 1 GB, not the loader's 4 GB, so that assimp's requests for
+// gigabytes fail there (ASAN_OPTIONS allocator_may_return_null=1, as glibc's
+// malloc would) before they reach libFuzzer's 2 GB malloc limit, which the
+// child inherits. A child that ends with an exit status instead (a
+// sanitizer's report: ASan and UBSan exit with 1) fails the harness, so that
+// the fuzzer keeps the input. At exit the harness prints how many reads
+// assimp crashed or hung on.
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
@@ -28,6 +32,7 @@ namespace {
 // Below libFuzzer's 1 s hang limit: an input that hangs assimp must end as
 // the loader's error, not as a fuzzer timeout.
 constexpr double kTimeLimitS = 0.5;
+constexpr std::uint64_t kMemoryLimitBytes = std::uint64_t{1} << 30;
 
 const char* formatOf(std::string_view d) {
   if (d.starts_with("ply")) return ".ply";
@@ -39,17 +44,18 @@ const char* formatOf(std::string_view d) {
 
 // The reader process and what became of the reads, reported at exit.
 struct Campaign {
-  vine::scenes::MeshReaderProcess reader;
+  vine::scenes::MeshReaderProcess reader{kMemoryLimitBytes};
   long reads = 0;
   long meshes = 0;
   long crashed = 0;    // assimp crashed the reader process
   long timed_out = 0;  // assimp did not finish within kTimeLimitS
   long threw = 0;      // an exception left assimp's import
+  long memory = 0;     // assimp wanted more than kMemoryLimitBytes
   ~Campaign() {
     std::fprintf(stderr,
                  "mesh harness: %ld reads, %ld meshes; assimp crashed on %ld, did not finish within %.1f s on %ld, threw "
-                 "on %ld (each an error of the loader); %d reader processes started\n",
-                 reads, meshes, crashed, kTimeLimitS, timed_out, threw, reader.processesStarted());
+                 "on %ld, wanted more than its memory on %ld (each an error of the loader); %d reader processes started\n",
+                 reads, meshes, crashed, kTimeLimitS, timed_out, threw, memory, reader.processesStarted());
   }
 };
 
@@ -61,6 +67,7 @@ void count(Campaign& c, const std::string& name, const std::string& error) {
   if (says("crashed")) ++c.crashed;
   if (says("did not finish")) ++c.timed_out;
   if (says("failed (an exception)")) ++c.threw;
+  if (says("needs more than")) ++c.memory;
   if (says("failed (exit status")) vine::fuzz::fail("the reader's process reported: " + error);
 }
 

@@ -24,6 +24,8 @@ namespace {
 
 using test::sourcePath;
 
+constexpr std::uint64_t kChildMemory = std::uint64_t{1} << 30;  // [B] for the children of these tests
+
 // yaml-cpp 0.7's LoadAll looped forever (allocating) on a document that
 // starts with a stray ','; the event-based reader reports it.
 TEST(FuzzFindings, StrayCommaIsASyntaxError) {
@@ -78,6 +80,18 @@ TEST(FuzzFindings, GlbChunkPastTheEndIsRefused) {
   fitting[13] = fitting[14] = fitting[15] = 0;
   const MeshLoad fits = loadTriangleMeshFromMemory(fitting.data(), fitting.size(), ".glb", "m", 1.0);
   EXPECT_EQ(fits.error.find("GLB header"), std::string::npos) << fits.error;
+}
+
+// A 233-byte PLY file (a mangled vertex element, then a face list count
+// read as 02147483648) for which assimp 5.2 asked for 16 GB: 27 s and 16 GB
+// of memory before std::bad_alloc here. The reader's memory is bounded, so
+// the allocation fails at once.
+TEST(FuzzFindings, PlyThatAsksForGigabytesMeetsTheMemoryBound) {
+  const std::string path = sourcePath("tests/fuzz/corpus/mesh/ply_list_count_asks_16gb.ply");
+  const MeshLoad load = loadTriangleMesh(path, 1.0);
+  EXPECT_FALSE(load.mesh.has_value());
+  EXPECT_EQ(load.error,
+            "cannot read mesh '" + path + "': the reader (assimp) needs more than the 4 GB of memory a mesh read may take");
 }
 
 // A mutated case file whose Chavín run names a teleop script that does not
@@ -146,7 +160,7 @@ TEST(FuzzFindings, CaseRunsNameTheFileTheyCannotOpen) {
 // The child process that runs a reader: its answer comes back whole, and a
 // child that hangs, crashes or throws ends as an error of the caller's.
 TEST(FuzzFindings, IsolatedWorkEndsAsAnAnswerOrAnError) {
-  const IsolatedResult fine = runIsolated([] { return std::string(200000, 'x') + "end"; }, 10.0);
+  const IsolatedResult fine = runIsolated([] { return std::string(200000, 'x') + "end"; }, 10.0, kChildMemory);
   ASSERT_TRUE(fine.output.has_value()) << fine.error;
   EXPECT_EQ(fine.output->size(), 200003u);  // more than a pipe holds at once
   const IsolatedResult hang = runIsolated(
@@ -154,7 +168,7 @@ TEST(FuzzFindings, IsolatedWorkEndsAsAnAnswerOrAnError) {
         for (;;) ::pause();
         return std::string();
       },
-      0.3);
+      0.3, kChildMemory);
   EXPECT_FALSE(hang.output.has_value());
   EXPECT_EQ(hang.error, "did not finish within 0.3 s");
   const IsolatedResult crash = runIsolated(
@@ -162,10 +176,27 @@ TEST(FuzzFindings, IsolatedWorkEndsAsAnAnswerOrAnError) {
         std::raise(SIGSEGV);
         return std::string();
       },
-      10.0);
+      10.0, kChildMemory);
   EXPECT_EQ(crash.error, "crashed (signal 11)");
-  const IsolatedResult thrown = runIsolated([]() -> std::string { throw std::runtime_error("no"); }, 10.0);
+  const IsolatedResult thrown = runIsolated([]() -> std::string { throw std::runtime_error("no"); }, 10.0, kChildMemory);
   EXPECT_EQ(thrown.error, "failed (an exception)");
+}
+
+// A child's memory is bounded: 64 MB fit in 256 MB, 2 GB do not, and the
+// refusal is an allocation failure in the child (an exception here), not
+// the machine's memory taken.
+TEST(FuzzFindings, IsolatedWorkHasItsMemoryBounded) {
+  const auto allocate = [](std::size_t bytes) {
+    return [bytes] {
+      std::vector<char> block(bytes, 'x');
+      return std::to_string(block.size());
+    };
+  };
+  const std::uint64_t bound = std::uint64_t{256} << 20;
+  const IsolatedResult fits = runIsolated(allocate(std::size_t{64} << 20), 30.0, bound);
+  ASSERT_TRUE(fits.output.has_value()) << fits.error;
+  EXPECT_EQ(*fits.output, std::to_string(std::size_t{64} << 20));
+  EXPECT_EQ(runIsolated(allocate(std::size_t{2} << 30), 30.0, bound).error, "failed (an exception)");
 }
 
 // The long-lived child of the mesh fuzz harness: answers come back whole, in
@@ -180,7 +211,7 @@ TEST(FuzzFindings, IsolatedServerAnswersUntilACrashThenStartsAgain) {
     if (request == "throw") throw std::runtime_error("no");
     if (request == "pid") return std::to_string(::getpid());
     return request + request;
-  });
+  }, kChildMemory);
   const IsolatedResult big = server.call(std::string(150000, 'x'), 10.0);
   ASSERT_TRUE(big.output.has_value()) << big.error;
   EXPECT_EQ(*big.output, std::string(300000, 'x'));  // both ways more than a socket holds at once
@@ -223,7 +254,9 @@ TEST(FuzzFindings, MeshReaderProcessReadsAsTheLoaderDoes) {
       const MeshLoad once = loadTriangleMeshFromMemory(bytes.data(), bytes.size(), ext, name, scale);
       const MeshLoad served = reader.read(bytes.data(), bytes.size(), ext, name, scale, kMeshReadLimitS);
       EXPECT_EQ(served.error, once.error);
-      last_failed = once.error.find("the reader (assimp)") != std::string::npos;
+      last_failed = once.error.find("the reader (assimp) crashed") != std::string::npos ||
+                    once.error.find("the reader (assimp) did not finish") != std::string::npos ||
+                    once.error.find("the reader (assimp) failed") != std::string::npos;
       reader_failures += last_failed ? 1 : 0;
       ASSERT_EQ(served.mesh.has_value(), once.mesh.has_value());
       if (!once.mesh) {
