@@ -30,3 +30,8 @@ foreach(h ${VINESIM_FUZZ_HARNESSES})
     target_link_options(fuzz_${h} PRIVATE -fsanitize=fuzzer)
   endif()
 endforeach()
+# The mesh reader's child has a memory bound; under ASan, operator new must
+# throw at it as libstdc++'s does (tests/asan_throwing_new.cpp).
+if(VINESIM_FUZZ AND VINESIM_SANITIZE)
+  target_sources(fuzz_mesh PRIVATE ${PROJECT_SOURCE_DIR}/tests/asan_throwing_new.cpp)
+endif()

@@ -12,9 +12,9 @@
 // 20-70 times the read), and a file that hangs or crashes assimp is an error
 // of the loader, after which the next read starts a new child. The child's
 // memory bound is 1 GB, not the loader's 4 GB, so that assimp's requests for
-// gigabytes fail there (ASAN_OPTIONS allocator_may_return_null=1, as glibc's
-// malloc would) before they reach libFuzzer's 2 GB malloc limit, which the
-// child inherits. A child that ends with an exit status instead (a
+// gigabytes fail there before they reach libFuzzer's 2 GB malloc limit,
+// which the child inherits: under ASan with allocator_may_return_null=1 and
+// tests/asan_throwing_new.cpp, as glibc's malloc and libstdc++'s new do. A child that ends with an exit status instead (a
 // sanitizer's report: ASan and UBSan exit with 1) fails the harness, so that
 // the fuzzer keeps the input. At exit the harness prints how many reads
 // assimp crashed or hung on.
