@@ -6,10 +6,15 @@
 #include <algorithm>
 #include <assimp/Importer.hpp>
 #include <cctype>
+#include <charconv>
+#include <cstdint>
 #include <cstring>
 #include <fstream>
 #include <functional>
+#include <limits>
 #include <stdexcept>
+#include <string_view>
+#include <vector>
 
 #include "scenes/isolated_call.h"
 #include "scenes/schema.h"
@@ -169,18 +174,59 @@ MeshLoad decode(const std::string& bytes, const std::string& name) {
 // Files that assimp 5.2 mishandles (found by tests/fuzz) are refused from
 // their first bytes, before assimp sees them:
 // * a PLY header without its end_header line: the PLY reader never returns;
+// * a PLY header that declares more element instances than there are bytes
+//   after it, each instance taking one at least (an element without
+//   properties, an empty line in ASCII, is no use in a mesh): the reader
+//   works through the missing ones one by one at the end of the file (a
+//   126-byte file declaring 4198340 vertices took 10 s, 1.5 million reads);
 // * a binary glTF (GLB, both versions) whose JSON chunk claims more bytes
 //   than the file has: the importer allocates and zero-fills that many (up
 //   to 4 GB) before it finds out; a 564-byte file claiming 2 GB took 3 s,
 //   one claiming 4 GB 20 s (9 s of it clearing pages).
 constexpr std::size_t kHeadBytes = 1 << 16;
 
-std::string plyHeaderProblem(std::string_view head, const std::string& name) {
+std::vector<std::string_view> words(std::string_view line) {
+  std::vector<std::string_view> out;
+  std::size_t at = 0;
+  while (true) {
+    at = line.find_first_not_of(" \t\r", at);
+    if (at == std::string_view::npos) return out;
+    const std::size_t end = std::min(line.find_first_of(" \t\r", at), line.size());
+    out.push_back(line.substr(at, end - at));
+    at = end;
+  }
+}
+
+// The instances that the header's `element NAME COUNT` lines declare.
+std::uint64_t plyInstances(std::string_view header) {
+  std::uint64_t total = 0;
+  for (std::size_t start = 0; start < header.size();) {
+    const std::size_t end = std::min(header.find('\n', start), header.size());
+    const std::vector<std::string_view> w = words(header.substr(start, end - start));
+    start = end + 1;
+    std::uint64_t count = 0;
+    if (w.size() < 3 || w[0] != "element" ||
+        std::from_chars(w[2].data(), w[2].data() + w[2].size(), count).ptr != w[2].data() + w[2].size()) {
+      continue;
+    }
+    total = count > std::numeric_limits<std::uint64_t>::max() - total ? std::numeric_limits<std::uint64_t>::max()
+                                                                       : total + count;
+  }
+  return total;
+}
+
+std::string plyHeaderProblem(std::string_view head, std::uint64_t file_size, const std::string& name) {
   for (std::size_t at = head.find("end_header"); at != std::string_view::npos; at = head.find("end_header", at + 1)) {
     const bool starts_line = at > 0 && head[at - 1] == '\n';
-    const std::size_t after = at + std::string_view("end_header").size();
+    std::size_t after = at + std::string_view("end_header").size();
     const bool ends_line = after < head.size() && (head[after] == '\n' || head[after] == '\r');
-    if (starts_line && ends_line) return "";
+    if (!starts_line || !ends_line) continue;
+    if (head[after] == '\r' && after + 1 < head.size() && head[after + 1] == '\n') ++after;
+    const std::uint64_t data = file_size - (after + 1);
+    const std::uint64_t instances = plyInstances(head.substr(0, at));
+    if (instances <= data) return "";
+    return "cannot read mesh '" + name + "': its PLY header declares " + std::to_string(instances) +
+           " element instances, but only " + std::to_string(data) + " bytes follow it";
   }
   return "cannot read mesh '" + name + "': its PLY header has no end_header line in the first " +
          std::to_string(kHeadBytes) + " bytes";
@@ -202,7 +248,7 @@ std::string glbHeaderProblem(std::string_view head, std::uint64_t file_size, con
 // `head`: the file's first bytes (up to kHeadBytes) of file_size.
 std::string headerProblem(std::string_view head, std::uint64_t file_size, bool ply, const std::string& name) {
   if (ply) {
-    if (std::string problem = plyHeaderProblem(head, name); !problem.empty()) return problem;
+    if (std::string problem = plyHeaderProblem(head, file_size, name); !problem.empty()) return problem;
   }
   return glbHeaderProblem(head, file_size, name);
 }

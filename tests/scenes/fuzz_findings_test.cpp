@@ -61,6 +61,25 @@ TEST(FuzzFindings, MeshThatCrashesAssimpIsAnError) {
   EXPECT_EQ(load.error.rfind("cannot read mesh", 0), 0u) << load.error;
 }
 
+// A 126-byte PLY whose header declares 4198340 vertices: assimp 5.2 went
+// through them one by one at the end of the file (10 s, 1.5 million reads
+// from a file; past the harness's 0.5 s from memory). Refused from its
+// header; one instance fewer than its data bytes goes on to assimp.
+TEST(FuzzFindings, PlyCountsPastTheEndAreRefused) {
+  const std::string path = sourcePath("tests/fuzz/corpus/mesh/ply_count_past_the_end_reads_10s.ply");
+  const MeshLoad load = loadTriangleMesh(path, 1.0);
+  EXPECT_FALSE(load.mesh.has_value());
+  EXPECT_EQ(load.error, "cannot read mesh '" + path + "': its PLY header declares 4198340 element instances, but only 40 "
+                        "bytes follow it");
+  const std::string fits = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nelement face 1\n"
+                           "property list uchar int vertex_indices\nend_header\n0\n1\n2\n";  // 4 instances, 6 bytes
+  const MeshLoad read = loadTriangleMeshFromMemory(fits.data(), fits.size(), ".ply", "m.ply", 1.0);
+  EXPECT_EQ(read.error.find("element instances"), std::string::npos) << read.error;
+  const std::string over = "ply\nformat ascii 1.0\nelement vertex 7\nproperty float x\nend_header\n0\n1\n2\n";
+  EXPECT_EQ(loadTriangleMeshFromMemory(over.data(), over.size(), ".ply", "m.ply", 1.0).error,
+            "cannot read mesh 'm.ply': its PLY header declares 7 element instances, but only 6 bytes follow it");
+}
+
 // A 564-byte GLB whose JSON chunk claims 2^31 + 460 bytes: assimp 5.2
 // allocated and cleared 2 GB for it (3 s) before it gave up; the loader
 // refuses it from its header, from a file and from memory alike.
