@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/resource.h>
 #include <sys/socket.h>
 #include <sys/wait.h>
@@ -28,6 +29,7 @@ constexpr Clock::time_point kNever = Clock::time_point::max();
 // Exit codes of a child besides 0.
 constexpr int kWorkThrew = 3;
 constexpr int kPipeFailed = 4;
+constexpr int kParentGone = 5;
 
 Clock::time_point deadlineIn(double seconds) {
   return Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
@@ -115,8 +117,13 @@ std::uint64_t mappedBytes() {
 // exit code (kWorkThrew when it throws); returns its pid, or -1 with errno
 // set.
 pid_t startChild(int child_end, int parent_end, std::uint64_t memory_limit_bytes, const std::function<int()>& body) {
+  const pid_t parent = ::getpid();
   const pid_t pid = ::fork();
   if (pid != 0) return pid;
+  // A child outlives a parent that is killed (SIGKILL: no chance to stop
+  // it), and one that hangs would spin on for ever; it goes with its parent.
+  ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+  if (::getppid() != parent) ::_exit(kParentGone);
   ::close(parent_end);
   // Counted from what the fork inherited: a sanitizer's shadow memory and a
   // sweep's thread stacks are mapped already, and stay allowed.

@@ -4,8 +4,10 @@
 // bytes the work returned, or why there are none (it crashed, it ran out of
 // time), and is itself never hung or killed by it.
 //
-// The child (fork) runs only `work`, writes its result to a pipe and leaves
-// with _exit, never returning into the caller's code. After fork only the
+// The child (fork) runs only `work`, writes its result to a socket and
+// leaves with _exit, never returning into the caller's code; it is killed
+// when the thread that started it ends (PR_SET_PDEATHSIG), so that a killed
+// run leaves no reader spinning on a file that hangs it. After fork only the
 // calling thread exists in the child, so `work` must not need a lock that
 // another thread of the parent may hold: glibc's malloc and stdio are safe
 // (glibc re-initialises their locks in the child), and assimp's own locks
@@ -48,7 +50,9 @@ IsolatedResult runIsolated(const std::function<std::string()>& work, double time
 // so each call's answer or error is that of runIsolated([&] { return
 // serve(request); }, time_limit_s, memory_limit_bytes) but for what serve()
 // left behind in the child from earlier requests (the memory bound is the
-// child's, for all its requests). Not copyable; one caller at a time.
+// child's, for all its requests). Not copyable; one caller at a time. The
+// child ends with the thread that started it (the first call, or the first
+// after a failure), which must therefore outlive its use.
 class IsolatedServer {
  public:
   IsolatedServer(std::function<std::string(const std::string&)> serve, std::uint64_t memory_limit_bytes);

@@ -2,9 +2,11 @@
 // kept in the seed corpus, and its loader must answer it with the
 // diagnostic below instead of hanging or crashing.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <csignal>
 #include <filesystem>
 #include <fstream>
@@ -199,6 +201,48 @@ TEST(FuzzFindings, IsolatedWorkEndsAsAnAnswerOrAnError) {
   EXPECT_EQ(crash.error, "crashed (signal 11)");
   const IsolatedResult thrown = runIsolated([]() -> std::string { throw std::runtime_error("no"); }, 10.0, kChildMemory);
   EXPECT_EQ(thrown.error, "failed (an exception)");
+}
+
+// A reader child goes with its parent: a run killed (SIGKILL) while its
+// child spins on a file that hangs assimp leaves no child behind (the fuzz
+// campaign found one running on, orphaned, after its fuzzer was stopped).
+TEST(FuzzFindings, IsolatedWorkEndsWithAKilledParent) {
+  test::TempDir dir;
+  const std::filesystem::path pid_file = dir.path() / "child.pid";
+  const pid_t parent = ::fork();
+  ASSERT_GE(parent, 0);
+  if (parent == 0) {
+    runIsolated(
+        [&pid_file] {
+          std::ofstream(pid_file) << ::getpid() << "\n";
+          for (;;) ::pause();
+          return std::string();
+        },
+        600.0, kChildMemory);
+    ::_exit(0);
+  }
+  pid_t child = 0;
+  for (int k = 0; k < 1000 && child == 0; ++k) {
+    std::ifstream in(pid_file);
+    if (!(in >> child)) child = 0;
+    if (child == 0) ::usleep(10000);
+  }
+  ::kill(parent, SIGKILL);
+  ::waitpid(parent, nullptr, 0);
+  ASSERT_GT(child, 0) << "the child never started";
+  bool gone = false;
+  for (int k = 0; k < 500 && !gone; ++k) {
+    gone = ::kill(child, 0) != 0 && errno == ESRCH;
+    if (!gone) {  // dead but not yet reaped by whoever inherited it: state Z
+      std::ifstream stat("/proc/" + std::to_string(child) + "/stat");
+      std::string text((std::istreambuf_iterator<char>(stat)), std::istreambuf_iterator<char>());
+      const std::size_t paren = text.rfind(')');
+      gone = paren != std::string::npos && paren + 2 < text.size() && (text[paren + 2] == 'Z' || text[paren + 2] == 'X');
+    }
+    if (!gone) ::usleep(10000);
+  }
+  if (!gone) ::kill(child, SIGKILL);
+  EXPECT_TRUE(gone) << "child " << child << " outlived its killed parent";
 }
 
 // A child's memory is bounded: 64 MB fit in 256 MB, 2 GB do not, and the
