@@ -24,7 +24,9 @@ case "$mode" in
     set +e
     # allocator_may_return_null: an allocation over a mesh reader's memory
     # bound fails as glibc's would (scenes/isolated_call.h), not as a report.
-    ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1 UBSAN_OPTIONS=print_stacktrace=1 \
+    # LSan leaves out the leaks inside Debian's libraries listed in scripts/lsan.supp.
+    ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1 LSAN_OPTIONS=suppressions=$root/scripts/lsan.supp \
+      UBSAN_OPTIONS=print_stacktrace=1 \
       ctest --test-dir build-asan -LE long --output-on-failure -j"$jobs"
     code=$?
     set -e

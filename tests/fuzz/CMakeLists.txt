@@ -32,6 +32,9 @@ foreach(h ${VINESIM_FUZZ_HARNESSES})
 endforeach()
 # The mesh reader's child has a memory bound; under ASan, operator new must
 # throw at it as libstdc++'s does (tests/asan_throwing_new.cpp).
-if(VINESIM_FUZZ AND VINESIM_SANITIZE)
-  target_sources(fuzz_mesh PRIVATE ${PROJECT_SOURCE_DIR}/tests/asan_throwing_new.cpp)
+if(VINESIM_SANITIZE)
+  target_sources(fuzz_smoke_mesh PRIVATE ${PROJECT_SOURCE_DIR}/tests/asan_throwing_new.cpp)
+  if(VINESIM_FUZZ)
+    target_sources(fuzz_mesh PRIVATE ${PROJECT_SOURCE_DIR}/tests/asan_throwing_new.cpp)
+  endif()
 endif()
