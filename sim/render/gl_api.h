@@ -30,6 +30,7 @@ namespace vine::render {
   X(PFNGLSCISSORPROC, Scissor)                                            \
   X(PFNGLPOLYGONOFFSETPROC, PolygonOffset)                                \
   X(PFNGLFINISHPROC, Finish)                                              \
+  X(PFNGLFLUSHPROC, Flush)                                                \
   X(PFNGLREADPIXELSPROC, ReadPixels)                                      \
   X(PFNGLPIXELSTOREIPROC, PixelStorei)                                    \
   X(PFNGLREADBUFFERPROC, ReadBuffer)                                      \
@@ -38,6 +39,7 @@ namespace vine::render {
   X(PFNGLDELETEBUFFERSPROC, DeleteBuffers)                                \
   X(PFNGLBINDBUFFERPROC, BindBuffer)                                      \
   X(PFNGLBUFFERDATAPROC, BufferData)                                      \
+  X(PFNGLBUFFERSUBDATAPROC, BufferSubData)                                \
   X(PFNGLGENVERTEXARRAYSPROC, GenVertexArrays)                            \
   X(PFNGLDELETEVERTEXARRAYSPROC, DeleteVertexArrays)                      \
   X(PFNGLBINDVERTEXARRAYPROC, BindVertexArray)                            \
@@ -87,6 +89,7 @@ namespace vine::render {
   X(PFNGLRENDERBUFFERSTORAGEMULTISAMPLEPROC, RenderbufferStorageMultisample) \
   X(PFNGLBLITFRAMEBUFFERPROC, BlitFramebuffer)                            \
   X(PFNGLDRAWELEMENTSPROC, DrawElements)                                  \
+  X(PFNGLDRAWELEMENTSBASEVERTEXPROC, DrawElementsBaseVertex)              \
   X(PFNGLDRAWARRAYSPROC, DrawArrays)
 
 struct GlApi {

@@ -7,13 +7,14 @@
 #  * With -DVINESIM_FUZZ=ON (clang): the harness linked into libFuzzer as
 #    fuzz_NAME; scripts/fuzz.sh builds these under ASan + UBSan and runs
 #    each for N executions.
-set(VINESIM_FUZZ_HARNESSES scene robot teleop log cases sweep set mesh)
+set(VINESIM_FUZZ_HARNESSES scene robot teleop log measured cases sweep set mesh)
 
 add_library(fuzz_smoke_driver OBJECT smoke_driver.cpp)
 target_link_libraries(fuzz_smoke_driver PRIVATE vinesim::options)
 
 foreach(h ${VINESIM_FUZZ_HARNESSES})
   # Seed lines marked "# long" are left to the long campaigns (seeds/scene.txt).
+  # ENCODING UTF-8: by default a non-ASCII byte (the í of Chavín in a comment) ends a string and splits the line.
   file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/seeds/${h}.txt seeds REGEX "^[^#]" ENCODING UTF-8)
   set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/seeds/${h}.txt)
   list(FILTER seeds EXCLUDE REGEX "# long")
