@@ -16,6 +16,9 @@
 # left (at most 5 times). The summary of every harness (executions, their
 # rate, the slowest, new corpus inputs, artifacts, and what the harness
 # reports itself) is printed and kept in build-fuzz/report.txt.
+# FUZZ_SECONDS=S bounds each harness to S seconds of wall time
+# (libFuzzer's -max_total_time over all its legs), for a campaign that must
+# end by a given time; the report then says how many executions fit.
 # Exit status: 0 when no harness left an artifact outside load/.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -26,6 +29,7 @@ harnesses=("$@")
 [ ${#harnesses[@]} -gt 0 ] || harnesses=(scene robot teleop log measured cases sweep set mesh)
 limit_ms=1000
 max_resumes=5
+seconds_cap=${FUZZ_SECONDS:-0}
 
 bash scripts/install-deps.sh --fuzz
 CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVINESIM_FUZZ=ON -DVINESIM_SANITIZE=ON \
@@ -58,10 +62,16 @@ for h in "${harnesses[@]}"; do
   start=$(date +%s)
   executed=0 legs=0 slowest=0 code=0
   while [ "$executed" -lt "$runs" ]; do
+    cap=()
+    if [ "$seconds_cap" -gt 0 ]; then
+      left=$((seconds_cap - ($(date +%s) - start)))
+      [ "$left" -gt 0 ] || break
+      cap=(-max_total_time="$left")
+    fi
     legs=$((legs + 1))
     leg=build-fuzz/fuzz_$h.leg.log
     set +e
-    "$bin" -runs=$((runs - executed)) -timeout=1 -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1 \
+    "$bin" -runs=$((runs - executed)) "${cap[@]}" -timeout=1 -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1 \
       -artifact_prefix="$artifacts/" "$corpus" >"$leg" 2>&1
     code=$?
     set -e
@@ -86,7 +96,7 @@ for h in "${harnesses[@]}"; do
   seconds=$(( $(date +%s) - start ))
   found=$(find "$artifacts" -maxdepth 1 -type f | wc -l)
   reports=$(grep -c -E 'ERROR: (AddressSanitizer|LeakSanitizer)|runtime error:' "$log" || true)
-  line="$h: $executed executions in $seconds s ($(( executed / (seconds > 0 ? seconds : 1) ))/s, $legs leg(s), slowest"
+  line="$h: $executed of $runs executions in $seconds s ($(( executed / (seconds > 0 ? seconds : 1) ))/s, $legs leg(s), slowest"
   line+=" $slowest s, peak RSS $(final_stat peak_rss_mb "$log") MB), exit $code, corpus $before ->"
   line+=" $(find "$corpus" -type f | wc -l), artifacts $found, sanitizer reports $reports"
   echo "$line" | tee -a "$report"

@@ -14,10 +14,11 @@
 // memory bound is 1 GB, not the loader's 4 GB, so that assimp's requests for
 // gigabytes fail there before they reach libFuzzer's 2 GB malloc limit,
 // which the child inherits: under ASan with allocator_may_return_null=1 and
-// tests/asan_throwing_new.cpp, as glibc's malloc and libstdc++'s new do. A child that ends with an exit status instead (a
-// sanitizer's report: ASan and UBSan exit with 1) fails the harness, so that
-// the fuzzer keeps the input. At exit the harness prints how many reads
-// assimp crashed or hung on.
+// tests/asan_throwing_new.cpp, as glibc's malloc and libstdc++'s new do. A
+// child that ends with an exit status instead (a sanitizer's report: ASan
+// and UBSan exit with 1) fails the harness, so that the fuzzer keeps the
+// input. At exit the harness prints how many reads assimp crashed, hung,
+// threw or ran out of memory on.
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
