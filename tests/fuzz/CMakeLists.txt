@@ -16,6 +16,7 @@ foreach(h ${VINESIM_FUZZ_HARNESSES})
   # Seed lines marked "# long" are left to the long campaigns (seeds/scene.txt).
   # ENCODING UTF-8: by default a non-ASCII byte (the í of Chavín in a comment) ends a string and splits the line.
   file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/seeds/${h}.txt seeds REGEX "^[^#]" ENCODING UTF-8)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/seeds/${h}.txt)
   list(FILTER seeds EXCLUDE REGEX "# long")
   list(TRANSFORM seeds PREPEND ${PROJECT_SOURCE_DIR}/)
   add_executable(fuzz_smoke_${h} ${h}_fuzz.cpp $<TARGET_OBJECTS:fuzz_smoke_driver>)
@@ -30,3 +31,11 @@ foreach(h ${VINESIM_FUZZ_HARNESSES})
     target_link_options(fuzz_${h} PRIVATE -fsanitize=fuzzer)
   endif()
 endforeach()
+# The mesh reader's child has a memory bound; under ASan, operator new must
+# throw at it as libstdc++'s does (tests/asan_throwing_new.cpp).
+if(VINESIM_SANITIZE)
+  target_sources(fuzz_smoke_mesh PRIVATE ${PROJECT_SOURCE_DIR}/tests/asan_throwing_new.cpp)
+  if(VINESIM_FUZZ)
+    target_sources(fuzz_mesh PRIVATE ${PROJECT_SOURCE_DIR}/tests/asan_throwing_new.cpp)
+  endif()
+endif()
