@@ -27,7 +27,6 @@
 namespace vine::sim {
 namespace {
 
-constexpr double kBodyPressurePa = 14e3;
 
 struct SteerCase {
   double length_m = 4.0;          // straight body lying on the floor [m]
@@ -35,6 +34,7 @@ struct SteerCase {
   double mu = 0.5;                // floor-body Coulomb coefficient (vine links carry 1: Bullet multiplies)
   double h_s = 5e-3;              // physics step [s]
   double link_length_m = 0.025;   // discretisation [m]
+  bool archaeology = false;       // the archaeology robot at 21 kPa instead of the competition robot at 14 kPa
 };
 
 struct SteerResult {
@@ -46,8 +46,11 @@ struct SteerResult {
   double predicted_m = 0.0;        // closed form s* [m]
 };
 
-double holdingTension(const model::RobotDescription& d) {
-  return 0.5 * kBodyPressurePa * std::numbers::pi * d.body_radius_m * d.body_radius_m;
+// Body pressure [Pa]: the paper's maximum for each robot (14 kPa competition, 21 kPa archaeology).
+double bodyPressure(const SteerCase& sc) { return sc.archaeology ? 21e3 : 14e3; }
+
+double holdingTension(const model::RobotDescription& d, double p_pa) {
+  return 0.5 * p_pa * std::numbers::pi * d.body_radius_m * d.body_radius_m;
 }
 
 // The body lies straight on the floor (settled 1 s), then actuator 0 is held at p_a for 10 s with no growth (the
@@ -56,15 +59,15 @@ double holdingTension(const model::RobotDescription& d) {
 // it the body only shifts slightly sideways, pushed by the friction the steered part drags.
 SteerResult steerOnFloor(const SteerCase& sc) {
   VineSimConfig c;
-  c.robot = model::competitionRobot();
+  c.robot = sc.archaeology ? model::archaeologyRobot() : model::competitionRobot();
   c.robot.link_length_m = sc.link_length_m;
   c.initial_length_m = sc.length_m;
   c.base_position_m = Eigen::Vector3d(0.0, 0.0, c.robot.body_radius_m);
   VineSim sim(c);
   sim.addGroundPlane(0.0, SurfaceProperties{sc.mu});
   BodyInputs in;
-  in.body_pressure_pa = kBodyPressurePa;
-  in.tail_tension_n = holdingTension(c.robot);
+  in.body_pressure_pa = bodyPressure(sc);
+  in.tail_tension_n = holdingTension(c.robot, in.body_pressure_pa);
   const auto run = [&](double t) {
     const int n = static_cast<int>(std::lround(t / sc.h_s));
     for (int i = 0; i < n; ++i) sim.step(in, sc.h_s);
@@ -101,7 +104,7 @@ SteerResult steerOnFloor(const SteerCase& sc) {
   while (first_bent > 0 && !(bend[static_cast<std::size_t>(first_bent - 1)] < 0.05 * peak)) --first_bent;
   r.bent_length_m = sc.length_m - first_bent * c.robot.link_length_m;
   const double w = model::evertedMassPerLength(c.robot) * 9.81;
-  r.predicted_m = model::frictionLimitedSteeredLength(c.robot, sc.p_a_pa, kBodyPressurePa, in.tail_tension_n, sc.mu, w);
+  r.predicted_m = model::frictionLimitedSteeredLength(c.robot, sc.p_a_pa, in.body_pressure_pa, in.tail_tension_n, sc.mu, w);
   std::printf("L = %.0f m, p_a = %.0f Pa, mu = %.2f, w = %.3f N/m, h = %.0f ms: tip lateral %.3f m (|move| %.3f), "
               "steered %.2f m (closed form %.2f), proximal body moved <= %.3f m, bent %.2f m\n", sc.length_m, sc.p_a_pa,
               sc.mu, w, 1e3 * sc.h_s, r.tip_lateral_m, r.tip_motion_m, r.steered_length_m, r.predicted_m,
@@ -220,6 +223,32 @@ TEST(SteerableLength, DISABLED_TipMotionIsLinkLengthIndependent) {
   for (double link : {0.0125, 0.05}) {
     c.link_length_m = link;
     EXPECT_NEAR(steerOnFloor(c).tip_lateral_m / reference, 1.0, 0.1) << link << " m links";
+  }
+}
+
+// The paper's operating point: one actuator at the full steering pressure (14 kPa competition, 21 kPa archaeology)
+// on 2, 4, 6 and 8 m bodies. The proximal body stays put, the tip moves the same within +-25 % at every length, and
+// no case curls the whole body (issue 12). Disabled, an open miss: the whole body curls from the base, the tip moving
+// 1.94 / 3.74 / 5.97 / 8.55 m (competition) and 2.42 / 4.16 / 5.98 / 8.63 m (archaeology) at 2 / 4 / 6 / 8 m, every
+// joint bent, against closed forms of 2.20 and 2.92 m and the paper's ~1 m (docs/design/steering.md).
+TEST(SteerableLength, DISABLED_FullSteeringPressureSteersOnlyTheDistalPart) {
+  for (bool archaeology : {false, true}) {
+    std::vector<SteerResult> results;
+    double mean_motion = 0.0;
+    for (double length : {2.0, 4.0, 6.0, 8.0}) {
+      SteerCase c;
+      c.archaeology = archaeology;
+      c.length_m = length;
+      c.p_a_pa = bodyPressure(c);
+      results.push_back(steerOnFloor(c));
+      mean_motion += results.back().tip_motion_m / 4.0;
+    }
+    for (const SteerResult& r : results) {
+      std::printf("%s, full pressure: tip moved %.2f m, bent over %.2f m (closed form %.2f m, the paper ~1 m)\n",
+                  archaeology ? "archaeology" : "competition", r.tip_motion_m, r.bent_length_m, r.predicted_m);
+      EXPECT_NEAR(r.tip_motion_m / mean_motion, 1.0, 0.25);
+      EXPECT_LT(r.proximal_motion_m, 0.5 * r.tip_motion_m);
+    }
   }
 }
 
