@@ -113,10 +113,11 @@ double elasticaRootMoment(const model::BendingLaw& law, double p_pa, double w_np
       const double s = i * ds;
       // Midpoint rule: the moment's rate at the half step, then the slope's.
       const double m_half = m + 0.5 * ds * w_npm * (length_m - s) * std::cos(theta);
-      const double theta_half = theta - 0.5 * ds * curvature(m_half);
+      const double kappa_half = curvature(m_half);
+      const double theta_half = theta - 0.5 * ds * kappa_half;
       m += ds * w_npm * (length_m - (s - 0.5 * ds)) * std::cos(theta_half);
       z -= ds * std::sin(theta_half);
-      theta -= ds * curvature(m_half);
+      theta -= ds * kappa_half;
     }
     *root_moment = m;
     *tip_drop = -z;
