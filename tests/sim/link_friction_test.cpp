@@ -11,6 +11,7 @@
 
 #include "model/robot_description.h"
 #include "sim/body/physics_world.h"
+#include "sim/body/rigid_chain.h"
 #include "sim/body/vine_sim.h"
 
 namespace vine::sim {
@@ -29,11 +30,12 @@ SlipCount countFrictionAlongSlip(VineSim& sim, double slip_threshold_mps) {
   const int tip = sim.body().links();
   for (int m = 0; m < d.getNumManifolds(); ++m) {
     const btPersistentManifold* pm = d.getManifoldByIndexInternal(m);
-    const bool vine0 = pm->getBody0()->getUserIndex2() != 0 && !pm->getBody0()->isStaticObject();
+    const bool vine0 = RigidChain::pieceIndexOf(*pm->getBody0()) >= 0;
     const btCollisionObject* vine = vine0 ? pm->getBody0() : pm->getBody1();
     const btCollisionObject* other = vine0 ? pm->getBody1() : pm->getBody0();
+    const int piece = RigidChain::pieceIndexOf(*vine);
     const btRigidBody* body = btRigidBody::upcast(vine);
-    if (body == nullptr || !other->isStaticObject() || vine->getUserIndex() < 0 || vine->getUserIndex() >= tip) continue;
+    if (body == nullptr || !other->isStaticObject() || piece < 0 || piece >= tip) continue;
     const double sign = vine0 ? 1.0 : -1.0;  // friction rows push body 0 along +dir
     for (int k = 0; k < pm->getNumContacts(); ++k) {
       const btManifoldPoint& cp = pm->getContactPoint(k);
