@@ -64,6 +64,9 @@ class ChainBackend {
   virtual double tipThrust() const = 0;
   // Turns the proximal l of the tip segment into a new full link, born at rest; the tip keeps moving.
   virtual void spawnLinkAtTip() = 0;
+  // Inversion (retraction) at the tip: the last full link is removed and the tip body takes its place, as the tip
+  // segment (of length l + the measured extension). Needs links() >= 1.
+  virtual void removeLinkAtTip() = 0;
   virtual void setFrozen(int piece, bool frozen) = 0;
   virtual bool frozen(int piece) const = 0;
   // Per piece (pieces 0..links()).

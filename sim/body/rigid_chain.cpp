@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <numbers>
+#include <stdexcept>
 
 #include "model/squeeze.h"
 #include "sim/body/bullet_shared_state.h"
@@ -345,6 +346,39 @@ void RigidChain::spawnLinkAtTip() {
   makeJoint(n + 1);
   joints_[static_cast<std::size_t>(n)]->setCarried(force, torque);
   joints_[static_cast<std::size_t>(n + 1)]->setCarried(force, torque);
+}
+
+void RigidChain::removeLinkAtTip() {
+  const int n = links();
+  if (n < 1) throw std::logic_error("RigidChain::removeLinkAtTip: no full link left");
+  btRigidBody& link = *pieces_[static_cast<std::size_t>(n - 1)].body;
+  btRigidBody& tip = *pieces_.back().body;
+  // The inverted link's wall runs into the tail, so the tip body takes the link's place: its pose and motion, moved
+  // along the axis by the extension it had left (<= 0 when the bookkeeping removes a link). The new sliding joint at
+  // the link's proximal end then measures extension l + s, as model::GrowthKinematics books it. Only the tip's
+  // residual bend against the link (the tip joint's angle, ~kappa l) is discarded.
+  const double s = joints_.back()->extension();
+  btTransform pose = link.getCenterOfMassTransform();
+  pose.setOrigin(pose.getOrigin() + pose.getBasis().getColumn(0) * s);
+  tip.setCenterOfMassTransform(pose);
+  tip.setInterpolationWorldTransform(pose);
+  tip.setLinearVelocity(link.getLinearVelocity());
+  tip.setAngularVelocity(link.getAngularVelocity());
+  tip.setInterpolationLinearVelocity(link.getLinearVelocity());
+  tip.setInterpolationAngularVelocity(link.getAngularVelocity());
+  const btVector3 force = joints_.back()->carriedForce();
+  const btVector3 torque = joints_.back()->carriedTorque();
+  for (int j : {n, n - 1}) world_.world().removeConstraint(joints_[static_cast<std::size_t>(j)].get());
+  joints_.resize(static_cast<std::size_t>(n - 1));
+  world_.world().removeRigidBody(&link);
+  pieces_.erase(pieces_.end() - 2);
+  // Re-enter the broadphase with the tip's new index, so the chain filter drops its pairs with what is now its
+  // neighbour (pair filtering happens only when a pair is made).
+  world_.world().removeRigidBody(&tip);
+  tip.setUserIndex(n - 1);
+  addBody(tip);
+  makeJoint(n - 1);
+  joints_.back()->setCarried(force, torque);
 }
 
 void RigidChain::setFrozen(int piece, bool frozen) {

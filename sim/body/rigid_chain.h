@@ -75,6 +75,7 @@ class RigidChain final : public ChainBackend, private ContactModifier {
   double tipExtension() const override;
   double tipThrust() const override;
   void spawnLinkAtTip() override;
+  void removeLinkAtTip() override;
   void setFrozen(int piece, bool frozen) override;
   bool frozen(int piece) const override { return pieces_[static_cast<std::size_t>(piece)].frozen; }
   void contacts(std::vector<PieceContact>& out) const override;

@@ -68,6 +68,11 @@ double VineBody::thrustLimit() const {
   return std::max(0.0, end_load - std::max(0.0, inputs_.tail_tension_n));
 }
 
+double VineBody::holdingTension() const {
+  return 0.5 * std::max(0.0, inputs_.body_pressure_pa) * std::numbers::pi * robot_.body_radius_m *
+         robot_.body_radius_m;
+}
+
 Eigen::Vector3d VineBody::netJointMoment(const Eigen::Vector3d& rotation, const BodyInputs& in) const {
   const Eigen::Vector2d m =
       actuators_.netMoment(curvatureOf(rotation, link_length_m_), in.actuator_pressure_pa, in.body_pressure_pa,
@@ -76,13 +81,16 @@ Eigen::Vector3d VineBody::netJointMoment(const Eigen::Vector3d& rotation, const 
 }
 
 void VineBody::prepare(const BodyInputs& inputs, double h_s) {
-  (void)h_s;
   inputs_ = inputs;
   const double thrust = thrustLimit();
   // Hold: the tail can restrain the tip with the stall tail tension p A / 2 (notes 1, Coad 2020).
-  const double hold = 0.5 * std::max(0.0, inputs.body_pressure_pa) * std::numbers::pi * robot_.body_radius_m *
-                      robot_.body_radius_m;
-  chain_.setGrowthMotor(std::max(0.0, inputs.growth_speed_mps), thrust, hold);
+  const double hold = holdingTension();
+  // Retracting, the fold inverts only under the tail's pull, so the motor holds the tip back with up to the larger of
+  // the holding tension and the tail tension that arrives at the tip. A fully retracted body stops at zero length.
+  double speed = inputs.growth_speed_mps;
+  if (speed < 0.0 && growth_.links() == 0) speed = std::max(speed, -std::max(0.0, chain_.tipExtension()) / h_s);
+  const double pull = speed < 0.0 ? std::max(hold, inputs.tail_tension_n) : hold;
+  chain_.setGrowthMotor(speed, thrust, pull);
   chain_.setBodyPressure(inputs.body_pressure_pa);
   const auto& pa = inputs.actuator_pressure_pa;
   const bool steering = !(pa[0] == pa[1] && pa[1] == pa[2]);
@@ -128,11 +136,13 @@ void VineBody::prepare(const BodyInputs& inputs, double h_s) {
 }
 
 void VineBody::finish(double h_s) {
-  // Retraction is not modelled yet: the measured tip segment is booked with a floor just above 0, so solver
-  // jitter right after a spawn (s ~ 0) cannot make the bookkeeping remove the link that was just born.
-  const double s_measured = std::max(chain_.tipExtension(), 1e-6 * link_length_m_);
+  // Growing or holding, the measured tip segment is booked with a floor just above 0, so solver jitter right after a
+  // spawn (s ~ 0) cannot make the bookkeeping remove the link that was just born; only inversion removes links.
+  const bool inverting = inputs_.growth_speed_mps < 0.0;
+  const double s_measured = inverting ? chain_.tipExtension() : std::max(chain_.tipExtension(), 1e-6 * link_length_m_);
   const model::GrowthKinematics::Step g = growth_.grow(s_measured - growth_.tipSegmentLength());
   for (int k = 0; k < g.links_spawned; ++k) chain_.spawnLinkAtTip();
+  for (int k = 0; k < g.links_removed; ++k) chain_.removeLinkAtTip();
   const std::size_t pieces = static_cast<std::size_t>(chain_.links() + 1);
   rest_time_s_.resize(pieces, 0.0);
   hold_force_n_.resize(pieces, 0.0);

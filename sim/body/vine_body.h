@@ -6,7 +6,8 @@
 //    torque law minus model::BendingLaw, evaluated at curvature theta / l), a torsional spring, damping, and an
 //    implicit stiffness equal to the local tangent of that law (vine_joint.h);
 //  * after the physics step, books the measured tip extension into model::GrowthKinematics and spawns a link,
-//    born at rest, whenever the tip segment exceeds l;
+//    born at rest, whenever the tip segment exceeds l; retracting (growth speed < 0), the body inverts at its tip,
+//    and the last link is removed whenever the tip segment reaches 0;
 //  * freezes settled proximal links (static, joints disabled) and wakes them when loads reach them.
 // Units: SI. Frames: world z up by convention of the caller's gravity; piece frames as in chain_backend.h.
 // Ownership: holds a reference to the backend, which must outlive it.
@@ -29,7 +30,7 @@
 namespace vine::sim {
 
 struct BodyInputs {
-  double growth_speed_mps = 0.0;                    // commanded tip speed (>= 0; retraction not modelled yet)
+  double growth_speed_mps = 0.0;                    // commanded tip speed [m/s] (< 0: inversion, retraction)
   double body_pressure_pa = 0.0;                    // body gauge pressure
   std::array<double, 3> actuator_pressure_pa{};     // the three series pouch motors, gauge
   // Tension [N] of the inverted tail where it leaves the tip (>= 0; 0: the spool lets it run free). The pressure
@@ -88,6 +89,7 @@ class VineBody {
 
  private:
   Eigen::Vector3d netJointMoment(const Eigen::Vector3d& rotation, const BodyInputs& in) const;
+  double holdingTension() const;  // p pi R^2 / 2 at the last inputs [N]
   void updateFreezing(double h_s);
   // Whether the loads on frozen piece i, from its active neighbours and the law at its joints, exceed what held it.
   struct Hold {

@@ -58,7 +58,7 @@ void Twin::step(const controller::ControllerInput& readings) {
   // 3. Growth and actuator loads.
   const BaseStationState& s = station_.state();
   BodyInputs inputs;
-  inputs.growth_speed_mps = std::max(0.0, s.growth_speed_mps);
+  inputs.growth_speed_mps = s.growth_speed_mps;
   inputs.body_pressure_pa = s.p_body_pa;
   inputs.actuator_pressure_pa = s.p_act_pa;
   inputs.tail_tension_n = s.tail_tension_n;

@@ -63,6 +63,37 @@ TEST(BodySim, EversionLeavesGrownLinksInPlace) {
   EXPECT_LT(worst, 1e-3);
 }
 
+// Retraction by inversion (issue 12): a straight 0.5 m body in the open, at full body pressure with the tail pulling
+// at the tip, retracts at the commanded speed. Inversion happens at the tip, so the tip segment shortens, links are
+// removed there, and the links that remain stay where they are (the wall of an inverting body does not slide).
+TEST(BodySim, StraightBodyInTheOpenRetractsAtTheTip) {
+  VineSimConfig c = config(0.025, 0.5, true, 1.0);
+  VineSim sim(c);
+  const double p = 14e3;
+  BodyInputs in = inputs(0.0, p);
+  in.tail_tension_n = 0.5 * p * std::numbers::pi * c.robot.body_radius_m * c.robot.body_radius_m;
+  run(sim, in, 0.3);  // hang and settle
+  const double l0 = sim.body().grownLength();
+  const int n0 = sim.body().links();
+  std::vector<Eigen::Vector3d> start;
+  for (int i = 0; i < n0; ++i) start.push_back(sim.body().piecePosition(i));
+  in.growth_speed_mps = -0.05;
+  run(sim, in, 6.0);
+  const double l1 = sim.body().grownLength();
+  const int n1 = sim.body().links();
+  // The links left, against where they hung before: the base end of the body hangs still while the tip inverts.
+  double worst = 0.0;
+  for (int i = 0; i < n1; ++i) worst = std::max(worst, (sim.body().piecePosition(i) - start[static_cast<std::size_t>(i)]).norm());
+  const double tip_from_base = (sim.body().tipPosition() - c.base_position_m).norm();
+  std::printf("retraction: %.4f -> %.4f m (commanded -0.3), links %d -> %d, tip %.4f m from the base, worst link "
+              "displacement %.3e m\n", l0, l1, n0, n1, tip_from_base, worst);
+  EXPECT_LT(l1, 0.5 * l0);
+  EXPECT_NEAR(l1 - l0, -0.3, 0.006);  // 2 %, as growth
+  EXPECT_NEAR(n1, static_cast<int>(std::ceil(l1 / 0.025)) - 1, 1);
+  EXPECT_NEAR(tip_from_base, l1, 0.005);  // the tip is where the bookkeeping says: the Bullet body shortened
+  EXPECT_LT(worst, 1e-3);
+}
+
 // Straight cantilever under self-weight, no ground: the length at which the root's moment reaches 0.95 M_c (the
 // law's plateau: the root kinks), grown in Bullet, against the same-law elastica solved here. Both use one criterion
 // (the root at 0.95 M_c), so the comparison is of the body's sag and moment, not of a curvature threshold.

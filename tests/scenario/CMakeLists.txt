@@ -71,10 +71,11 @@ add_test(NAME scenario.chavin_l3_rises_in_shaft
 # 82 s to 92 s. Claims: summary buckled is true; from 82 s on the run is in the
 # buckled state (at least 90 % of the rows: the state may flicker at onset);
 # and the body gives back less than 0.1 m of length in those 10 s (inverting at
-# half speed, ~5 cm/s, would take back ~0.5 m).
+# half speed, ~5 cm/s, would take back ~0.5 m), with the spool stalled.
 add_test(NAME scenario.chavin_l2_retraction_buckles
          COMMAND sh ${SCENE_CHECK} ${VINESIM} ${CHAVIN_SCENES}/chavin_location2.yaml 94 ${OUT}/chavin_l2_retract
                  "buckled >= 1" "buckled_fraction_after:82 >= 0.9" "length_lost_after:82 < 0.1"
+                 "stalled_fraction_after:82 >= 0.9"
                  -- --teleop ${CHAVIN_SCENES}/teleop/chavin_location2_retract.yaml)
 set_tests_properties(scenario.chavin_l1_past_blockage scenario.chavin_l2_passes_turn
                      scenario.chavin_l3_rises_in_shaft scenario.chavin_l2_retraction_buckles

@@ -12,6 +12,7 @@
 #   buckled_fraction_after:T              fraction of trajectory rows with t_s >= T in the buckled state
 #   length_lost_after:T                   everted length [m] at t_s = T less that at the end
 #                                         (T: e.g. when the script has the motor retracting)
+#   stalled_fraction_after:T              fraction of rows with t_s >= T whose spool turns slower than 0.01 rad/s
 # Prints every measured value with its threshold; exits 1 if any claim fails.
 vinesim=$1; scene=$2; duration=$3; dir=$4; shift 4
 claims=""
@@ -57,6 +58,9 @@ def value(q):
     if q.startswith("buckled_fraction_after:"):
         after = rows_after(float(q.split(":", 1)[1]))
         return sum(r["buckled"] == "1" for r in after) / len(after)
+    if q.startswith("stalled_fraction_after:"):
+        after = rows_after(float(q.split(":", 1)[1]))
+        return sum(abs(float(r["motor_omega_radps"])) < 0.01 for r in after) / len(after)
     if q.startswith("length_lost_after:"):
         after = rows_after(float(q.split(":", 1)[1]))
         print("from t = %s s: length %.4f m, motor %s V, tail tension %s N; at the end: length %.4f m, motor %s V,"
