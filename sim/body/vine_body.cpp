@@ -223,7 +223,10 @@ void VineBody::updateFreezing(double h_s) {
     const std::size_t p = static_cast<std::size_t>(i);
     const bool over = loadsExceedHold(i, Hold{stretch_hold[p], hold_force_n_[p]}, hold_normal_[p]);
     overloaded = over ? overloaded + h_s : 0.0;
-    bool w = contacts_[static_cast<std::size_t>(i)].dynamic_contact || overloaded >= freeze_.overload_time_s;
+    // Retraction brings the tip back toward frozen links: the tip's steerable reach is never frozen.
+    const bool near_tip = growth_.grownLength() - (i + 1) * link_length_m_ < freeze_.min_distance_from_tip_m;
+    bool w = near_tip || contacts_[static_cast<std::size_t>(i)].dynamic_contact ||
+             overloaded >= freeze_.overload_time_s;
     for (int nb : {i - 1, i + 1}) {
       if (nb >= 0 && nb <= n && !chain_.frozen(nb) && speed(nb) > freeze_.wake_speed_mps) w = true;
     }

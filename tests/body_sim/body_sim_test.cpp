@@ -94,6 +94,43 @@ TEST(BodySim, StraightBodyInTheOpenRetractsAtTheTip) {
   EXPECT_LT(worst, 1e-3);
 }
 
+// Retracting a body whose proximal links have frozen (issue 12): as the tip comes back, the links it nears wake, so
+// the tip's steerable reach (FreezeSettings::min_distance_from_tip_m) is never frozen, and the body keeps retracting
+// at the commanded speed through what had been frozen.
+TEST(BodySim, RetractionWakesTheFrozenLinksTheTipComesBackTo) {
+  const double R = model::competitionRobot().body_radius_m;
+  VineSimConfig c = config(0.025, 3.0, true, R);
+  VineSim sim(c);
+  sim.addGroundPlane(0.0, SurfaceProperties{0.5});
+  const double p = 14e3;
+  BodyInputs in = inputs(0.0, p);
+  in.tail_tension_n = 0.5 * p * std::numbers::pi * R * R;
+  run(sim, in, 1.0);  // settle: the links beyond 1.5 m from the tip freeze
+  const int frozen_before = sim.body().frozenLinks();
+  const double l0 = sim.body().grownLength();
+  in.growth_speed_mps = -0.1;
+  double worst_reach = 0.0;  // the largest length of frozen body within the tip's reach [m]
+  const int steps = static_cast<int>(std::lround(15.0 / kH));
+  for (int k = 0; k < steps; ++k) {
+    sim.step(in, kH);
+    const double length = sim.body().grownLength();
+    const BodyState state = sim.body().capture();
+    for (int i = 0; i < sim.body().links(); ++i) {
+      const double from_tip = length - (i + 1) * c.robot.link_length_m;
+      if (state.pieces[static_cast<std::size_t>(i)].frozen && from_tip < c.freeze.min_distance_from_tip_m) {
+        worst_reach = std::max(worst_reach, c.freeze.min_distance_from_tip_m - from_tip);
+      }
+    }
+  }
+  const double l1 = sim.body().grownLength();
+  std::printf("retraction past frozen links: %d frozen before, %.3f -> %.3f m (commanded -1.5), %d frozen after, "
+              "frozen body within the tip's reach at most %.3f m\n", frozen_before, l0, l1, sim.body().frozenLinks(),
+              worst_reach);
+  EXPECT_GT(frozen_before, 30);
+  EXPECT_NEAR(l1 - l0, -1.5, 0.03);  // 2 %
+  EXPECT_LE(worst_reach, c.robot.link_length_m);  // within one link: the wake acts after the step that removed one
+}
+
 // Straight cantilever under self-weight, no ground: the length at which the root's moment reaches 0.95 M_c (the
 // law's plateau: the root kinks), grown in Bullet, against the same-law elastica solved here. Both use one criterion
 // (the root at 0.95 M_c), so the comparison is of the body's sag and moment, not of a curvature threshold.
