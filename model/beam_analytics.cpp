@@ -55,7 +55,7 @@ double frictionLimitedSteeredLength(const RobotDescription& d, double p_a_pa, do
   const SteeringActuators act(d);
   const double moment_nm =
       act.section(Eigen::Vector2d::Zero(), {p_a_pa, 0.0, 0.0}, p_body_pa, tail_tension_n).actuator_moment_nm.norm();
-  return std::sqrt(2.0 * moment_nm / (mu * w_npm));
+  return 2.0 * std::sqrt(moment_nm / (mu * w_npm));
 }
 
 }  // namespace vine::model

@@ -23,13 +23,17 @@ double axialBucklingLoad(const RobotDescription& d, double p_pa, double length_m
 // Load at which an axial load with eccentricity e [m] starts local wrinkling-kinking: M_w / e (notes 3.4).
 double eccentricKinkLoad(double p_pa, double R_m, double eccentricity_m);
 
-// Steered length on flat ground (notes 5): the body-length actuators put the same moment M_a on every straight
-// section, and the only thing that holds a section straight is the Coulomb friction mu w on the body distal of it,
-// whose moment about the section is at most mu w s^2 / 2. The section at s from the tip stays put once
-// mu w s^2 / 2 >= M_a, so s* = sqrt(2 M_a / (mu w)). M_a is one actuator's moment on a straight section at
-// actuator pressure p_a: its pull at zero bend contraction, F_b(p_a), bounded by what the wall carries,
-// N_0 = p pi R^2 - T_tail (SteeringActuators::section), at lever R + r_a about the centreline (the straight body
-// itself carries no moment, BendingLaw::moment(0) = 0). Above the pressure where F_b reaches N_0, s* is flat.
+// Steered length on flat ground: the body-length actuators put the same moment M_a on every straight section, and
+// only the floor's Coulomb friction (at most mu w per length) can hold a section straight. A straight section carries
+// the same internal moment M_a as its straight neighbours, so dM/ds = Q = 0 there: the body distal of the first
+// straight section at s_b has zero net friction force and friction moment M_a about s_b. With |f| <= mu w, the
+// largest moment of a zero-net-force distribution over s_b is mu w s_b^2 / 4 (+mu w over the distal half, -mu w over
+// the proximal half), so s_b = 2 sqrt(M_a / (mu w)). The research notes (section 5) give sqrt(2 M_a / (mu w)), which
+// lets the held straight body carry a shear force: that violates the moment balance above, so it is not used.
+// M_a is one actuator's moment on a straight section at actuator pressure p_a: its pull at zero bend contraction,
+// F_b(p_a), bounded by what the wall carries, N_0 = p pi R^2 - T_tail (SteeringActuators::section), at lever R + r_a
+// about the centreline (the straight body itself carries no moment, BendingLaw::moment(0) = 0). Above the pressure
+// where F_b reaches N_0, s_b is flat.
 double frictionLimitedSteeredLength(const RobotDescription& d, double p_a_pa, double p_body_pa, double tail_tension_n,
                                     double mu, double w_npm);
 

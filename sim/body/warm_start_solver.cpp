@@ -90,6 +90,7 @@ btScalar WarmStartSolver::solveGroupCacheFriendlySetup(btCollisionObject** bodie
       bodies, num_bodies, manifolds, num_manifolds, constraints, num_constraints, info, debug);
   // Bullet's split-impulse row counts its calls in a global; this one does not (bullet_shared_state.h).
   m_resolveSplitPenetrationImpulse = splitPenetrationRowWithoutCount;
+  includeExternalTorqueInFrictionRows();
   // Rows of one constraint are contiguous and in getInfo2 order; count the row index within the constraint.
   const VineJoint* previous = nullptr;
   int row_index = 0;
@@ -116,6 +117,28 @@ btScalar WarmStartSolver::solveGroupCacheFriendlySetup(btCollisionObject** bodie
   buildTipContacts();
   sampledLap(profiler_, Phase::kChainSolve);
   return r;
+}
+
+void WarmStartSolver::includeExternalTorqueInFrictionRows() {
+  // Bullet (3.24, setupFrictionConstraint and setupTorsionalFrictionConstraint) targets a friction row's velocity
+  // from v + F h / m and w, leaving out the external torque's impulse that its contact and joint rows, and the
+  // write-back, include. Every joint law here is applied as a torque, so without this friction would not resist the
+  // motion those torques drive within the step (docs/design/steering.md, "Root cause").
+  const auto add = [this](btAlignedObjectArray<btSolverConstraint>& pool) {
+    for (int i = 0; i < pool.size(); ++i) {
+      btSolverConstraint& row = pool[i];
+      const btSolverBody& a = m_tmpSolverBodyPool[row.m_solverBodyIdA];
+      const btSolverBody& b = m_tmpSolverBodyPool[row.m_solverBodyIdB];
+      // Not on squeezed (compliant) contacts: with the term there, a tip squeezed into a hole gets no thrust from the
+      // growth motor and backs out (Aperture tests; docs/design/steering.md). The cause is not found.
+      if (m_tmpSolverContactConstraintPool[row.m_frictionIndex].m_cfm > 0.0) continue;
+      const btScalar missing = row.m_relpos1CrossNormal.dot(a.m_externalTorqueImpulse) +
+                               row.m_relpos2CrossNormal.dot(b.m_externalTorqueImpulse);
+      row.m_rhs -= missing * row.m_jacDiagABInv;
+    }
+  };
+  add(m_tmpSolverContactFrictionConstraintPool);
+  add(m_tmpSolverContactRollingFrictionConstraintPool);
 }
 
 WarmStartSolver::Vector6 WarmStartSolver::bodyVelocity(int body) const {

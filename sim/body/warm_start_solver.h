@@ -65,6 +65,9 @@ class WarmStartSolver final : public btSequentialImpulseConstraintSolver {
     Matrix6 lower;                    // W_i = L_i S_{i-1}^-1 (L_i: coupling of joint i to joint i-1)
     Eigen::LLT<Matrix6> pivot;        // Cholesky factor of the Schur complement S_i
   };
+  // Adds the external torques' impulse to the friction rows' target velocity (one-sided contacts), as Bullet does for
+  // its other rows.
+  void includeExternalTorqueInFrictionRows();
   void buildChainBlock();
   void solveChainBlock();
   // Tip contacts (docs/design/solver.md): gather the rows and build both Delassus matrices; solve them once.

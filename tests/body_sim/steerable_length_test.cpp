@@ -3,24 +3,26 @@
 // remain fixed. This results in approximately the same robot tip movement at various robot body lengths."
 //
 // Nothing in the body caps the steered length; it has to emerge from the body-length actuators, the wall's axial
-// balance, the bending law and floor friction. The mechanism is checked against the closed form of notes 5
-// (model::frictionLimitedSteeredLength): a straight section at s from the tip stays put once the friction on the
-// body distal of it, mu w s^2 / 2, carries the actuator moment M_a on a straight section, so s* = sqrt(2 M_a /
-// (mu w)), with M_a = min(F_blocked(p_a), p pi R^2 - T) (R + r_a): the pull is capped by the wall's pre-tension.
-// The closed form assumes the steered part stays nearly straight (its bend kappa_free s* small); these tests sweep
-// the actuator pressure over the range where it does (kappa_free s* < 1 rad for the competition robot below
-// ~2 kPa). Above it, up to the 14 kPa maximum, the model curls (docs/design/steering.md, and the README).
+// balance, the bending law and floor friction. The mechanism is checked against the same law's quasi-static state,
+// solved here (sameLawProfile): the closed form s_b = 2 sqrt(M_a / (mu w)) (model::frictionLimitedSteeredLength)
+// for the first straight section, and the bent shape distal of it. The actuator pressure is ramped slowly, as the
+// quasi-static state assumes (a step makes the sliding body overshoot it: measured, docs/design/steering.md). The
+// reference is small-deflection, so these tests sweep the actuator pressure over the range where the bend stays
+// small (kappa_free s_b < 1 rad for the competition robot below ~2 kPa). Above it, up to the 14 kPa maximum, the
+// model curls (docs/design/steering.md, and the README).
 // The tail carries its holding tension p pi R^2 / 2 (the spool holds the robot after growing), which the wall's
 // pre-tension loses.
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
 #include <vector>
 
 #include "model/beam_analytics.h"
+#include "model/pouch_motor.h"
 #include "model/robot_description.h"
 #include "sim/body/vine_sim.h"
 
@@ -33,9 +35,64 @@ struct SteerCase {
   double p_a_pa = 1e3;            // actuator 0 (horizontal) pressure [Pa]
   double mu = 0.5;                // floor-body Coulomb coefficient (vine links carry 1: Bullet multiplies)
   double h_s = 5e-3;              // physics step [s]
+  double ramp_s = 8.0;            // the actuator pressure rises linearly from 0 to p_a over this time [s]
   double link_length_m = 0.025;   // discretisation [m]
   bool archaeology = false;       // the archaeology robot at 21 kPa instead of the competition robot at 14 kPa
 };
+
+// The same law's quasi-static state, solved here (small deflection, planar): the body distal of s_b (the closed
+// form, model::frictionLimitedSteeredLength) slides with friction at its limit, +mu w over the distal half and -mu w
+// over the proximal half (the only zero-net-force distribution whose moment about s_b reaches M_a); each section s
+// bends until the actuators' net moment equals the friction moment about it, SteeringActuators::netMoment(kappa) =
+// M_f(s); the straight body at s_b is the clamp. The shape then gives what the test measures in Bullet: the tip's
+// lateral motion, the length that moved by more than 10 % of the tip, and the length bent by more than 5 % of the tip.
+struct SameLawProfile {
+  double held_from_m = 0.0;     // s_b: closed form, first straight section from the tip [m]
+  double tip_lateral_m = 0.0;   // tip deflection toward the actuator [m]
+  double steered_length_m = 0.0;  // distal length moved by more than 10 % of the tip [m]
+  double bent_length_m = 0.0;   // distal length bent by more than 5 % of the tip's curvature [m]
+};
+
+SameLawProfile sameLawProfile(const model::RobotDescription& d, double p_a_pa, double p_body_pa, double tail_n,
+                              double mu, double w_npm) {
+  const model::SteeringActuators act(d);
+  const std::array<double, 3> p_act = {p_a_pa, 0.0, 0.0};
+  const Eigen::Vector2d m0 = act.section(Eigen::Vector2d::Zero(), p_act, p_body_pa, tail_n).actuator_moment_nm;
+  const Eigen::Vector2d u = m0.normalized();
+  SameLawProfile out;
+  out.held_from_m = model::frictionLimitedSteeredLength(d, p_a_pa, p_body_pa, tail_n, mu, w_npm);
+  const double sb = out.held_from_m;
+  const auto friction_moment = [&](double s) {
+    const double c = 0.5 * sb;
+    return s <= c ? 0.5 * mu * w_npm * s * s : mu * w_npm * (0.5 * s * s - (s - c) * (s - c));
+  };
+  const auto curvature = [&](double target_nm) {  // netMoment falls from M_a at 0 through 0 at the free curvature
+    double lo = 0.0, hi = act.maxCurvature();
+    for (int it = 0; it < 80; ++it) {
+      const double mid = 0.5 * (lo + hi);
+      (act.netMoment(mid * u, p_act, p_body_pa, tail_n).dot(u) > target_nm ? lo : hi) = mid;
+    }
+    return 0.5 * (lo + hi);
+  };
+  constexpr int kSamples = 4000;
+  const double ds = sb / kSamples;
+  std::vector<double> kappa(kSamples + 1);  // index k: k ds from s_b toward the tip
+  for (int k = 0; k <= kSamples; ++k) kappa[static_cast<std::size_t>(k)] = curvature(friction_moment(sb - k * ds));
+  std::vector<double> y(kSamples + 1, 0.0);
+  double slope = 0.0;
+  for (int k = 1; k <= kSamples; ++k) {
+    const double slope_next = slope + 0.5 * (kappa[static_cast<std::size_t>(k)] + kappa[static_cast<std::size_t>(k - 1)]) * ds;
+    y[static_cast<std::size_t>(k)] = y[static_cast<std::size_t>(k - 1)] + 0.5 * (slope + slope_next) * ds;
+    slope = slope_next;
+  }
+  out.tip_lateral_m = y.back();
+  int moved = 0, bent = 0;
+  while (moved < kSamples && y[static_cast<std::size_t>(moved)] < 0.1 * out.tip_lateral_m) ++moved;
+  while (bent < kSamples && kappa[static_cast<std::size_t>(bent)] < 0.05 * kappa.back()) ++bent;
+  out.steered_length_m = sb - moved * ds;
+  out.bent_length_m = sb - bent * ds;
+  return out;
+}
 
 struct SteerResult {
   double tip_lateral_m = 0.0;      // tip displacement across the body axis (toward the actuator) [m]
@@ -43,7 +100,8 @@ struct SteerResult {
   double steered_length_m = 0.0;   // distal length that moved by more than 10 % of the tip's motion [m]
   double bent_length_m = 0.0;      // distal length whose joints bent by more than 5 % of the most bent joint [m]
   double proximal_motion_m = 0.0;  // largest displacement of any piece proximal of the steered length [m]
-  double predicted_m = 0.0;        // closed form s* [m]
+  double predicted_m = 0.0;        // closed form s_b [m]
+  SameLawProfile reference;        // the same law's quasi-static state
 };
 
 // Body pressure [Pa]: the paper's maximum for each robot (14 kPa competition, 21 kPa archaeology).
@@ -53,8 +111,8 @@ double holdingTension(const model::RobotDescription& d, double p_pa) {
   return 0.5 * p_pa * std::numbers::pi * d.body_radius_m * d.body_radius_m;
 }
 
-// The body lies straight on the floor (settled 1 s), then actuator 0 is held at p_a for 10 s with no growth (the
-// body creeps for a few seconds before static friction holds it). Displacements are measured from the settled pose.
+// The body lies straight on the floor (settled 1 s), then actuator 0 rises to p_a over ramp_s and is held there for
+// 10 s, with no growth. Displacements are measured from the settled pose.
 // The steered length is read from the tip inward, at the first piece that moved less than 10 % of the tip: beyond
 // it the body only shifts slightly sideways, pushed by the friction the steered part drags.
 SteerResult steerOnFloor(const SteerCase& sc) {
@@ -78,6 +136,11 @@ SteerResult steerOnFloor(const SteerCase& sc) {
   for (int i = 0; i < pieces; ++i) start.push_back(sim.body().piecePosition(i));
   std::vector<Eigen::Vector2d> start_bend;
   for (int j = 0; j < pieces; ++j) start_bend.push_back(sim.body().jointCurvature(j));
+  const int ramp_steps = static_cast<int>(std::lround(sc.ramp_s / sc.h_s));
+  for (int i = 1; i <= ramp_steps; ++i) {
+    in.actuator_pressure_pa = {sc.p_a_pa * i / ramp_steps, 0.0, 0.0};
+    sim.step(in, sc.h_s);
+  }
   in.actuator_pressure_pa = {sc.p_a_pa, 0.0, 0.0};
   run(10.0);
 
@@ -105,10 +168,12 @@ SteerResult steerOnFloor(const SteerCase& sc) {
   r.bent_length_m = sc.length_m - first_bent * c.robot.link_length_m;
   const double w = model::evertedMassPerLength(c.robot) * 9.81;
   r.predicted_m = model::frictionLimitedSteeredLength(c.robot, sc.p_a_pa, in.body_pressure_pa, in.tail_tension_n, sc.mu, w);
-  std::printf("L = %.0f m, p_a = %.0f Pa, mu = %.2f, w = %.3f N/m, h = %.0f ms: tip lateral %.3f m (|move| %.3f), "
-              "steered %.2f m (closed form %.2f), proximal body moved <= %.3f m, bent %.2f m\n", sc.length_m, sc.p_a_pa,
-              sc.mu, w, 1e3 * sc.h_s, r.tip_lateral_m, r.tip_motion_m, r.steered_length_m, r.predicted_m,
-              r.proximal_motion_m, r.bent_length_m);
+  r.reference = sameLawProfile(c.robot, sc.p_a_pa, in.body_pressure_pa, in.tail_tension_n, sc.mu, w);
+  std::printf("L = %.0f m, p_a = %.0f Pa, mu = %.2f, w = %.3f N/m, h = %.0f ms: tip lateral %.3f m (same law %.3f, "
+              "|move| %.3f), steered %.2f m (same law %.2f), bent %.2f m (same law %.2f; closed form s_b %.2f), "
+              "proximal body moved <= %.3f m\n", sc.length_m, sc.p_a_pa, sc.mu, w, 1e3 * sc.h_s, r.tip_lateral_m,
+              r.reference.tip_lateral_m, r.tip_motion_m, r.steered_length_m, r.reference.steered_length_m,
+              r.bent_length_m, r.reference.bent_length_m, r.predicted_m, r.proximal_motion_m);
   return r;
 }
 
@@ -127,18 +192,20 @@ double logLogSlope(const std::vector<double>& x, const std::vector<double>& y) {
   return (n * sxy - sx * sy) / (n * sxx - sx * sx);
 }
 
-// Each steered length within 30 % of the closed form (which ignores the sideways shift of the proximal body and
-// the growing lever of the curved part), the proximal body moving less than half as far as the tip ("tends to
-// remain fixed"; what it moves is the friction reaction).
-void expectClosedForm(const SteerResult& r) {
-  EXPECT_NEAR(r.steered_length_m / r.predicted_m, 1.0, 0.3);
+// The Bullet body against the same law's quasi-static state, each within 30 %: the tip's lateral motion, the length
+// moved by more than 10 % of the tip, and the length bent by more than 5 % of the tip's bend. The proximal body moves
+// less than half as far as the tip ("tends to remain fixed"; what it moves is the friction reaction).
+void expectSameLaw(const SteerResult& r) {
+  EXPECT_NEAR(r.tip_lateral_m / r.reference.tip_lateral_m, 1.0, 0.3);
+  EXPECT_NEAR(r.steered_length_m / r.reference.steered_length_m, 1.0, 0.3);
+  EXPECT_NEAR(r.bent_length_m / r.reference.bent_length_m, 1.0, 0.3);
   EXPECT_LT(r.proximal_motion_m, 0.5 * r.tip_motion_m);
-  EXPECT_GT(r.tip_motion_m, 0.05);  // it steered: the tip moved by more than a body diameter
 }
 
 // s* against the actuator's moment: sweep p_a over a factor 8 on a 4 m body (below the knee at which the pull
 // reaches the wall's pre-tension, ~4 kPa, the moment is the blocked force's, ~p_a^(2/3)); the log-log slope of
-// s* against M_a is 1/2 +- 0.1 (notes 5), and s* does not fall with p_a.
+// the bent length against M_a is 1/2 +- 0.1 (the closed form's), and it does not fall with p_a. Read by bending:
+// the 10 %-displacement length also depends on how far the tip moves.
 TEST(SteerableLength, SquareRootOfActuatorMoment) {
   std::vector<double> moments;
   std::vector<double> lengths;
@@ -147,43 +214,38 @@ TEST(SteerableLength, SquareRootOfActuatorMoment) {
     SteerCase c;
     c.p_a_pa = p_a;
     const SteerResult r = steerOnFloor(c);
-    expectClosedForm(r);
-    EXPECT_GE(r.steered_length_m, previous) << p_a;  // measured to one link (2.5 cm): equal is possible
-    previous = r.steered_length_m;
+    expectSameLaw(r);
+    EXPECT_GE(r.bent_length_m, previous) << p_a;  // measured to one link (2.5 cm): equal is possible
+    previous = r.bent_length_m;
     const double w = model::evertedMassPerLength(model::competitionRobot()) * 9.81;
-    moments.push_back(0.5 * c.mu * w * r.predicted_m * r.predicted_m);  // M_a of the closed form
-    lengths.push_back(r.steered_length_m);
+    moments.push_back(0.25 * c.mu * w * r.predicted_m * r.predicted_m);  // M_a of the closed form
+    lengths.push_back(r.bent_length_m);
   }
   const double slope = logLogSlope(moments, lengths);
-  std::printf("log-log slope of s* against M_a: %.3f (closed form 0.5)\n", slope);
+  std::printf("log-log slope of the bent length against M_a: %.3f (closed form 0.5)\n", slope);
   EXPECT_NEAR(slope, 0.5, 0.1);
 }
 
-// s* against floor friction (one actuator at 1 kPa, 4 m body): slope -1/2 +- 0.1. (Against the body's weight per
-// length the measured slope is shallower, -0.19 over a factor 4, because the 10 %-of-the-tip criterion reads a
-// longer length when the tip moves little; docs/design/steering.md.)
-// Disabled, an open miss (issue 12's note): since contacts went rigid on the floor the proximal body slides sideways
-// under the steered part's friction reaction by 10-25 % of the tip's motion, so the 10 % displacement criterion
-// lands inside that sliding stretch: measured slope -0.68 on a 4 m body (mu = 0.25 reads 2.42 m against 1.98) and
-// -0.35 on a 6 m body. A criterion on bending (joint curvature), not displacement, is what the test needs.
-TEST(SteerableLength, DISABLED_InverseSquareRootOfFriction) {
+// s* against floor friction (one actuator at 1 kPa, 4 m body): the bent length's log-log slope -1/2 +- 0.1.
+TEST(SteerableLength, InverseSquareRootOfFriction) {
   std::vector<double> mus, by_mu;
   for (double mu : {0.25, 0.5, 1.0}) {
     SteerCase c;
     c.mu = mu;
     const SteerResult r = steerOnFloor(c);
-    expectClosedForm(r);
+    expectSameLaw(r);
     mus.push_back(mu);
-    by_mu.push_back(r.steered_length_m);
+    by_mu.push_back(r.bent_length_m);
   }
   const double slope_mu = logLogSlope(mus, by_mu);
-  std::printf("log-log slope of s* against mu: %.3f (closed form -0.5)\n", slope_mu);
+  std::printf("log-log slope of the bent length against mu: %.3f (closed form -0.5)\n", slope_mu);
   EXPECT_NEAR(slope_mu, -0.5, 0.1);
 }
 
 // The same distal length steers at every body length (the paper's "approximately the same robot tip movement at
-// various robot body lengths"): 2, 4, 6 and 8 m at 1 kPa; steered length within the closed form's 30 % and the
-// tip's lateral motion within +-25 % of the mean across the four lengths.
+// various robot body lengths"): 2, 4, 6 and 8 m at 1 kPa; each against the same law's state (so the body beyond
+// s_b does not bend: "the rest of its body tends to remain fixed"), and the tip's lateral motion within +-25 % of
+// the mean across the four lengths.
 TEST(SteerableLength, SameDistalLengthAtEveryBodyLength) {
   std::vector<SteerResult> results;
   double mean_lateral = 0.0;
@@ -191,46 +253,33 @@ TEST(SteerableLength, SameDistalLengthAtEveryBodyLength) {
     SteerCase c;
     c.length_m = length;
     const SteerResult r = steerOnFloor(c);
-    expectClosedForm(r);
+    expectSameLaw(r);
     results.push_back(r);
     mean_lateral += r.tip_lateral_m / 4.0;
   }
   for (const SteerResult& r : results) EXPECT_NEAR(r.tip_lateral_m / mean_lateral, 1.0, 0.25);
 }
 
-// The proximal body "tends to remain fixed": beyond the closed form's s* the body does not bend, it only shifts.
-// Disabled, an open miss (issue 12's note): at 1 kPa on 2, 4, 6 and 8 m bodies the joints bend by more than 5 % of
-// the most bent one over 2.0, 3.15, 4.2 and 4.2 m from the tip (closed form 1.40 m), the curvature falling about
-// linearly from the tip toward the base, and the proximal curvature keeps growing for > 50 s (a 3 m body: 0.04 ->
-// 0.11 1/m at the base between 10 and 50 s of steering, toward the free curvature 0.25 1/m); the displacement
-// criterion above reads 1.2-1.4 m because bending near the base moves little. docs/design/steering.md, "The held body creeps".
-TEST(SteerableLength, DISABLED_HeldBodyDoesNotBend) {
-  for (double length : {2.0, 4.0, 6.0, 8.0}) {
-    SteerCase c;
-    c.length_m = length;
-    const SteerResult r = steerOnFloor(c);
-    EXPECT_NEAR(r.bent_length_m / r.predicted_m, 1.0, 0.3) << length << " m";
-  }
-}
-
 // The discretisation is a numerical choice: 1.25 and 5 cm links steer the tip as far as 2.5 cm links, within 10 %
-// (issue 12). Disabled, an open miss: on a 3 m body at 1 kPa the tip moved 0.38 / 0.48 / 0.81 m sideways in 10 s
-// at 1.25 / 2.5 / 5 cm links (docs/design/steering.md, "The held body creeps").
-TEST(SteerableLength, DISABLED_TipMotionIsLinkLengthIndependent) {
+// (issue 12), on a 3 m body at 1 kPa.
+TEST(SteerableLength, TipMotionIsLinkLengthIndependent) {
   SteerCase c;
   c.length_m = 3.0;
-  const double reference = steerOnFloor(c).tip_lateral_m;
+  const SteerResult reference = steerOnFloor(c);
   for (double link : {0.0125, 0.05}) {
     c.link_length_m = link;
-    EXPECT_NEAR(steerOnFloor(c).tip_lateral_m / reference, 1.0, 0.1) << link << " m links";
+    const SteerResult r = steerOnFloor(c);
+    EXPECT_NEAR(r.tip_lateral_m / reference.tip_lateral_m, 1.0, 0.1) << link << " m links";
+    EXPECT_NEAR(r.bent_length_m / reference.bent_length_m, 1.0, 0.1) << link << " m links";
   }
 }
 
 // The paper's operating point: one actuator at the full steering pressure (14 kPa competition, 21 kPa archaeology)
 // on 2, 4, 6 and 8 m bodies. The proximal body stays put, the tip moves the same within +-25 % at every length, and
-// no case curls the whole body (issue 12). Disabled, an open miss: the whole body curls from the base, the tip moving
-// 1.94 / 3.74 / 5.97 / 8.55 m (competition) and 2.42 / 4.16 / 5.98 / 8.63 m (archaeology) at 2 / 4 / 6 / 8 m, every
-// joint bent, against closed forms of 2.20 and 2.92 m and the paper's ~1 m (docs/design/steering.md).
+// no case curls the whole body (issue 12). Disabled, an open miss: the body curls from the base, the tip moving
+// 2.06 / 4.32 / 6.21 / 6.36 m (competition) and 2.42 / 4.03 / 6.51 / 6.73 m (archaeology) at 2 / 4 / 6 / 8 m, bent
+// over 2.0 / 4.0 / 6.0 / 6.4 and 2.0 / 4.0 / 6.0 / 7.4 m, against closed forms s_b of 3.11 and 4.13 m and the paper's
+// ~1 m (docs/design/steering.md).
 TEST(SteerableLength, DISABLED_FullSteeringPressureSteersOnlyTheDistalPart) {
   for (bool archaeology : {false, true}) {
     std::vector<SteerResult> results;
@@ -252,8 +301,7 @@ TEST(SteerableLength, DISABLED_FullSteeringPressureSteersOnlyTheDistalPart) {
   }
 }
 
-// The 5 ms step of these tests against 1 ms on one case: the steered length and the tip's motion agree within 15 %
-// (friction-limited creep depends on the path: at 250 Pa the 1, 2, 5 and 10 ms runs spread by +-20 %, measured).
+// The 5 ms step of these tests against 1 ms on one case: the steered length and the tip's motion agree within 15 %.
 TEST(SteerableLength, StepSizeCrossCheck) {
   SteerCase c;
   c.length_m = 3.0;

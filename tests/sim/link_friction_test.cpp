@@ -54,10 +54,11 @@ SlipCount countFrictionAlongSlip(VineSim& sim, double slip_threshold_mps) {
   return count;
 }
 
-// Open miss (docs/design/steering.md): a 3 m competition body on the floor (mu 0.5), one actuator at 1 kPa for 5 s.
-// Measured on main: of the link-floor contacts sliding faster than 0.2 mm/s, about half have their friction along
-// the slip, on the cone: at each joint location the two coincident contacts (the end of one link, the start of the
-// next) carry nearly opposite friction, a self-stress through the joint, so the floor does not hold the body.
+// A 3 m competition body on the floor (mu 0.5), one actuator stepped to 1 kPa: every link-floor contact sliding faster
+// than 0.2 mm/s at the end of a step, over the 2 s the body takes to stop, has its friction against its slip.
+// Disabled, an open miss: measured 235 of 10974 sliding contact-steps (2.1 %) with the friction along the slip. Before
+// the friction rows saw the joints' torques about half of them had it, on the cone, and the body never stopped
+// (docs/design/steering.md).
 TEST(LinkFriction, DISABLED_SlidingContactsFrictionOpposesTheirSlip) {
   VineSimConfig c;
   c.robot = model::competitionRobot();
@@ -72,11 +73,17 @@ TEST(LinkFriction, DISABLED_SlidingContactsFrictionOpposesTheirSlip) {
   in.tail_tension_n = 0.5 * in.body_pressure_pa * std::numbers::pi * c.robot.body_radius_m * c.robot.body_radius_m;
   for (int i = 0; i < 200; ++i) sim.step(in, h);
   in.actuator_pressure_pa = {1000.0, 0.0, 0.0};
-  for (int i = 0; i < 1000; ++i) sim.step(in, h);
-  const SlipCount count = countFrictionAlongSlip(sim, 2e-4);
-  std::printf("sliding link contacts %d, friction along the slip %d\n", count.sliding, count.along_slip);
-  ASSERT_GT(count.sliding, 0);  // the case exercises sliding contacts at all
-  EXPECT_EQ(count.along_slip, 0);
+  SlipCount total;
+  for (int i = 0; i < 400; ++i) {
+    sim.step(in, h);
+    const SlipCount count = countFrictionAlongSlip(sim, 2e-4);
+    total.sliding += count.sliding;
+    total.along_slip += count.along_slip;
+  }
+  std::printf("sliding link contacts %d (summed over the steps), friction along the slip %d\n", total.sliding,
+              total.along_slip);
+  ASSERT_GT(total.sliding, 0);  // the case exercises sliding contacts at all
+  EXPECT_EQ(total.along_slip, 0);
 }
 
 }  // namespace
