@@ -36,6 +36,7 @@ struct SteerCase {
   double mu = 0.5;                // floor-body Coulomb coefficient (vine links carry 1: Bullet multiplies)
   double h_s = 5e-3;              // physics step [s]
   double ramp_s = 8.0;            // the actuator pressure rises linearly from 0 to p_a over this time [s]
+  double gravity_mps2 = 9.81;     // sets the weight per length w = m' g [m/s^2]
   double link_length_m = 0.025;   // discretisation [m]
   bool archaeology = false;       // the archaeology robot at 21 kPa instead of the competition robot at 14 kPa
 };
@@ -121,6 +122,7 @@ SteerResult steerOnFloor(const SteerCase& sc) {
   c.robot.link_length_m = sc.link_length_m;
   c.initial_length_m = sc.length_m;
   c.base_position_m = Eigen::Vector3d(0.0, 0.0, c.robot.body_radius_m);
+  c.gravity_mps2 = Eigen::Vector3d(0.0, 0.0, -sc.gravity_mps2);
   VineSim sim(c);
   sim.addGroundPlane(0.0, SurfaceProperties{sc.mu});
   BodyInputs in;
@@ -166,7 +168,7 @@ SteerResult steerOnFloor(const SteerCase& sc) {
   int first_bent = pieces - 1;
   while (first_bent > 0 && !(bend[static_cast<std::size_t>(first_bent - 1)] < 0.05 * peak)) --first_bent;
   r.bent_length_m = sc.length_m - first_bent * c.robot.link_length_m;
-  const double w = model::evertedMassPerLength(c.robot) * 9.81;
+  const double w = model::evertedMassPerLength(c.robot) * sc.gravity_mps2;
   r.predicted_m = model::frictionLimitedSteeredLength(c.robot, sc.p_a_pa, in.body_pressure_pa, in.tail_tension_n, sc.mu, w);
   r.reference = sameLawProfile(c.robot, sc.p_a_pa, in.body_pressure_pa, in.tail_tension_n, sc.mu, w);
   std::printf("L = %.0f m, p_a = %.0f Pa, mu = %.2f, w = %.3f N/m, h = %.0f ms: tip lateral %.3f m (same law %.3f, "
@@ -240,6 +242,23 @@ TEST(SteerableLength, InverseSquareRootOfFriction) {
   const double slope_mu = logLogSlope(mus, by_mu);
   std::printf("log-log slope of the bent length against mu: %.3f (closed form -0.5)\n", slope_mu);
   EXPECT_NEAR(slope_mu, -0.5, 0.1);
+}
+
+// s* against the body's weight per length w (one actuator at 1 kPa, 4 m body; w set through gravity, 0.5-2 g, which
+// changes nothing else in the law): the bent length's log-log slope -1/2 +- 0.1.
+TEST(SteerableLength, InverseSquareRootOfWeight) {
+  std::vector<double> weights, by_weight;
+  for (double g : {4.905, 9.81, 19.62}) {
+    SteerCase c;
+    c.gravity_mps2 = g;
+    const SteerResult r = steerOnFloor(c);
+    expectSameLaw(r);
+    weights.push_back(g);
+    by_weight.push_back(r.bent_length_m);
+  }
+  const double slope = logLogSlope(weights, by_weight);
+  std::printf("log-log slope of the bent length against w: %.3f (closed form -0.5)\n", slope);
+  EXPECT_NEAR(slope, -0.5, 0.1);
 }
 
 // The same distal length steers at every body length (the paper's "approximately the same robot tip movement at
