@@ -48,18 +48,18 @@ plot "$csv" using (strcol(1) eq "p_a" ? \$2 : NaN):5 with points pt 7 title "ben
      "" using (strcol(1) eq "p_a" ? \$2 : NaN):7 with lines dt 2 title "closed form s_b", \
      "" using (strcol(1) eq "p_a" ? \$2 : NaN):8 with points pt 5 title "moved > 10 %, Bullet", \
      "" using (strcol(1) eq "p_a" ? \$2 : NaN):9 with lines title "moved > 10 %, same law"
-set xlabel "floor friction mu [-]"
-plot "$csv" using (strcol(1) eq "mu" ? \$3 : NaN):5 with points pt 7 notitle, \
-     "" using (strcol(1) eq "mu" ? \$3 : NaN):6 with lines notitle, \
-     "" using (strcol(1) eq "mu" ? \$3 : NaN):7 with lines dt 2 notitle, \
-     "" using (strcol(1) eq "mu" ? \$3 : NaN):8 with points pt 5 notitle, \
-     "" using (strcol(1) eq "mu" ? \$3 : NaN):9 with lines notitle
-set xlabel "weight per length w [N/m]"
-plot "$csv" using (strcol(1) eq "w" ? \$4 : NaN):5 with points pt 7 notitle, \
-     "" using (strcol(1) eq "w" ? \$4 : NaN):6 with lines notitle, \
-     "" using (strcol(1) eq "w" ? \$4 : NaN):7 with lines dt 2 notitle, \
-     "" using (strcol(1) eq "w" ? \$4 : NaN):8 with points pt 5 notitle, \
-     "" using (strcol(1) eq "w" ? \$4 : NaN):9 with lines notitle
+# The other two panels: the same curves against mu (column 3) and w (column 4).
+array sweeps[2] = ["mu", "w"]
+array labels[2] = ["floor friction mu [-]", "weight per length w [N/m]"]
+do for [k = 1:2] {
+  set xlabel labels[k]
+  col = k + 2
+  plot for [y in "5 8"] "$csv" using (strcol(1) eq sweeps[k] ? column(col) : NaN):(column(int(y))) \
+         with points lt (int(y) - 4) pt (y eq "5" ? 7 : 5) notitle, \
+       for [y in "6 9"] "$csv" using (strcol(1) eq sweeps[k] ? column(col) : NaN):(column(int(y))) \
+         with lines lt (int(y) - 4) notitle, \
+       "$csv" using (strcol(1) eq sweeps[k] ? column(col) : NaN):7 with lines lt 3 dt 2 notitle
+}
 unset multiplot
 EOF
 echo "wrote $csv and $out/steering_sweeps.png"

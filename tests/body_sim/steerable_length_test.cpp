@@ -228,35 +228,32 @@ TEST(SteerableLength, SquareRootOfActuatorMoment) {
   EXPECT_NEAR(slope, 0.5, 0.1);
 }
 
-// s* against floor friction (one actuator at 1 kPa, 4 m body): the bent length's log-log slope -1/2 +- 0.1.
-TEST(SteerableLength, InverseSquareRootOfFriction) {
-  std::vector<double> mus, by_mu;
-  for (double mu : {0.25, 0.5, 1.0}) {
+// The log-log slope of the bent length against one input of the 1 kPa, 4 m case, each case checked against the
+// same law; `set` puts the input's value into the case.
+template <typename Set>
+double bentLengthSlope(const std::vector<double>& values, Set set) {
+  std::vector<double> lengths;
+  for (double v : values) {
     SteerCase c;
-    c.mu = mu;
+    set(c, v);
     const SteerResult r = steerOnFloor(c);
     expectSameLaw(r);
-    mus.push_back(mu);
-    by_mu.push_back(r.bent_length_m);
+    lengths.push_back(r.bent_length_m);
   }
-  const double slope_mu = logLogSlope(mus, by_mu);
-  std::printf("log-log slope of the bent length against mu: %.3f (closed form -0.5)\n", slope_mu);
-  EXPECT_NEAR(slope_mu, -0.5, 0.1);
+  return logLogSlope(values, lengths);
+}
+
+// s* against floor friction (one actuator at 1 kPa, 4 m body): the bent length's log-log slope -1/2 +- 0.1.
+TEST(SteerableLength, InverseSquareRootOfFriction) {
+  const double slope = bentLengthSlope({0.25, 0.5, 1.0}, [](SteerCase& c, double mu) { c.mu = mu; });
+  std::printf("log-log slope of the bent length against mu: %.3f (closed form -0.5)\n", slope);
+  EXPECT_NEAR(slope, -0.5, 0.1);
 }
 
 // s* against the body's weight per length w (one actuator at 1 kPa, 4 m body; w set through gravity, 0.5-2 g, which
 // changes nothing else in the law): the bent length's log-log slope -1/2 +- 0.1.
 TEST(SteerableLength, InverseSquareRootOfWeight) {
-  std::vector<double> weights, by_weight;
-  for (double g : {4.905, 9.81, 19.62}) {
-    SteerCase c;
-    c.gravity_mps2 = g;
-    const SteerResult r = steerOnFloor(c);
-    expectSameLaw(r);
-    weights.push_back(g);
-    by_weight.push_back(r.bent_length_m);
-  }
-  const double slope = logLogSlope(weights, by_weight);
+  const double slope = bentLengthSlope({4.905, 9.81, 19.62}, [](SteerCase& c, double g) { c.gravity_mps2 = g; });
   std::printf("log-log slope of the bent length against w: %.3f (closed form -0.5)\n", slope);
   EXPECT_NEAR(slope, -0.5, 0.1);
 }
