@@ -86,5 +86,30 @@ TEST(Aperture, RigidCapStopsTheSqueeze) {
   EXPECT_GT(grow(capped, p, 0.13, 0.5).tip_x_m, kWallNear + kThickness) << "13 cm, cap";
 }
 
+// The threshold is a property of the body, not of its discretisation: the smallest passable side, bisected to 0.5 mm
+// between 2 and 5 cm (wall friction 0.5), at 1.25 and 5 cm links within 10 % of its value at 2.5 cm (issue 12).
+// Disabled, an open miss: measured 2.77 / 3.34 / 4.09 cm at 1.25 / 2.5 / 5 cm links. Every contact point of a piece gets
+// the whole link's squeeze stiffness (model::linkContactStiffness, proportional to l), and the tip's entry edges
+// press on it, so a longer link's tip meets a stiffer edge (docs/design/steering.md).
+TEST(Aperture, DISABLED_ThresholdIsLinkLengthIndependent) {
+  const auto threshold = [](double link_m) {
+    model::RobotDescription robot = model::competitionRobot();
+    robot.link_length_m = link_m;
+    double stalls = 0.02, passes = 0.05;
+    while (passes - stalls > 5e-4) {
+      const double side = 0.5 * (stalls + passes);
+      (grow(robot, kPressure, side, 0.5).tip_x_m > kWallNear + kThickness ? passes : stalls) = side;
+    }
+    return 0.5 * (stalls + passes);
+  };
+  const double reference = threshold(0.025);
+  for (double link : {0.0125, 0.05}) {
+    const double t = threshold(link);
+    std::printf("%.4f m links: smallest passable side %.2f cm (2.5 cm links: %.2f cm)\n", link, 100.0 * t,
+                100.0 * reference);
+    EXPECT_NEAR(t / reference, 1.0, 0.1) << link << " m links";
+  }
+}
+
 }  // namespace
 }  // namespace vine::sim
