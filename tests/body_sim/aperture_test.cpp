@@ -88,9 +88,9 @@ TEST(Aperture, RigidCapStopsTheSqueeze) {
 
 // The threshold is a property of the body, not of its discretisation: the smallest passable side, bisected to 0.5 mm
 // between 2 and 5 cm (wall friction 0.5), at 1.25 and 5 cm links within 10 % of its value at 2.5 cm (issue 12).
-// Disabled, an open miss: measured 2.77 / 3.34 / 4.09 cm at 1.25 / 2.5 / 5 cm links. Every contact point of a piece gets
-// the whole link's squeeze stiffness (model::linkContactStiffness, proportional to l), and the tip's entry edges
-// press on it, so a longer link's tip meets a stiffer edge (docs/design/steering.md).
+// Disabled, an open miss: measured 2.77 / 3.34 / 4.09 cm at 1.25 / 2.5 / 5 cm links. Every contact point of a piece
+// gets the whole link's squeeze stiffness (model::linkContactStiffness, proportional to l), and the tip's entry
+// edges press on it, so a longer link's tip meets a stiffer edge (docs/design/steering.md).
 TEST(Aperture, DISABLED_ThresholdIsLinkLengthIndependent) {
   const auto threshold = [](double link_m) {
     model::RobotDescription robot = model::competitionRobot();

@@ -82,8 +82,9 @@ SameLawProfile sameLawProfile(const model::RobotDescription& d, double p_a_pa, d
   std::vector<double> y(kSamples + 1, 0.0);
   double slope = 0.0;
   for (int k = 1; k <= kSamples; ++k) {
-    const double slope_next = slope + 0.5 * (kappa[static_cast<std::size_t>(k)] + kappa[static_cast<std::size_t>(k - 1)]) * ds;
-    y[static_cast<std::size_t>(k)] = y[static_cast<std::size_t>(k - 1)] + 0.5 * (slope + slope_next) * ds;
+    const std::size_t i = static_cast<std::size_t>(k);
+    const double slope_next = slope + 0.5 * (kappa[i] + kappa[i - 1]) * ds;
+    y[i] = y[i - 1] + 0.5 * (slope + slope_next) * ds;
     slope = slope_next;
   }
   out.tip_lateral_m = y.back();
