@@ -5,9 +5,11 @@
 //    compute per 10 ms step, i.e. 3.3x real time; the counter `x_jitosho` is
 //    our real-time factor over theirs. Like their simulator, this is the body
 //    with its growth, not the base station or controller.
-//  * each shipped scene for a fixed simulated time from its start, with its
-//    own teleop (rendering off), the whole twin (controller + base station +
-//    body + environment): real-time factor.
+//  * each shipped scene for a fixed simulated time from its start, and each
+//    whole (BM_FullRun*: to its goal or its own duration), with its own
+//    teleop (rendering off), the whole twin (controller + base station +
+//    body + environment): real-time factor, steps per second, and the mean
+//    share of frozen links over the steps.
 // The bare body on the floor is in bench_body; this binary measures the
 // coupled step.
 #include <benchmark/benchmark.h>
@@ -65,12 +67,16 @@ BENCHMARK(BM_JitoshoObstacle)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(3);
 
+// seconds <= 0: the whole run, to the scene's goal or its own duration (what `vinesim run` does).
 void runScene(benchmark::State& state, const std::string& file, double seconds) {
   auto loaded = vine::scenes::loadScene(std::string(VINESIM_SOURCE_DIR) + "/scenes/" + file);
   if (!loaded.ok()) {
     state.SkipWithError("scene does not load");
     return;
   }
+  double simulated_s = 0.0;
+  double steps = 0.0;
+  double frozen_share_sum = 0.0;  // sum over steps of frozen links / links
   for (auto _ : state) {
     state.PauseTiming();
     vine::sim::ScenarioSettings settings;
@@ -78,11 +84,17 @@ void runScene(benchmark::State& state, const std::string& file, double seconds) 
     vine::sim::Scenario scenario(*loaded.value, settings);
     state.ResumeTiming();
     while (scenario.step() == vine::sim::RunStatus::Running) {
+      const vine::sim::VineBody& body = scenario.twin().body().body();
+      steps += 1.0;
+      if (body.links() > 0) frozen_share_sum += static_cast<double>(body.frozenLinks()) / body.links();
     }
+    simulated_s += scenario.twin().time();
     benchmark::DoNotOptimize(scenario.twin().time());
   }
-  state.counters["real_time_factor"] =
-      benchmark::Counter(seconds * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["real_time_factor"] = benchmark::Counter(simulated_s, benchmark::Counter::kIsRate);
+  state.counters["steps_per_second"] = benchmark::Counter(steps, benchmark::Counter::kIsRate);
+  state.counters["frozen_fraction"] = steps > 0.0 ? frozen_share_sum / steps : 0.0;
+  state.counters["simulated_s"] = simulated_s / static_cast<double>(state.iterations());
 }
 
 void BM_SceneRobosoft(benchmark::State& s) { runScene(s, "robosoft2018.yaml", 20.0); }
@@ -93,6 +105,15 @@ BENCHMARK(BM_SceneRobosoft)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_SceneChavinL1)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_SceneChavinL2)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_SceneChavinL3)->Unit(benchmark::kMillisecond)->Iterations(1);
+// Whole runs (issue 13's targets: >= 20x real time each).
+void BM_FullRunRobosoft(benchmark::State& s) { runScene(s, "robosoft2018.yaml", 0.0); }
+void BM_FullRunChavinL1(benchmark::State& s) { runScene(s, "chavin_location1.yaml", 0.0); }
+void BM_FullRunChavinL2(benchmark::State& s) { runScene(s, "chavin_location2.yaml", 0.0); }
+void BM_FullRunChavinL3(benchmark::State& s) { runScene(s, "chavin_location3.yaml", 0.0); }
+BENCHMARK(BM_FullRunRobosoft)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_FullRunChavinL1)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_FullRunChavinL2)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_FullRunChavinL3)->Unit(benchmark::kSecond)->Iterations(1);
 
 }  // namespace
 
