@@ -102,7 +102,6 @@ struct SteerResult {
   double steered_length_m = 0.0;   // distal length that moved by more than 10 % of the tip's motion [m]
   double bent_length_m = 0.0;      // distal length whose joints bent by more than 5 % of the most bent joint [m]
   double proximal_motion_m = 0.0;  // largest displacement of any piece proximal of the steered length [m]
-  double predicted_m = 0.0;        // closed form s_b [m]
   SameLawProfile reference;        // the same law's quasi-static state
 };
 
@@ -170,13 +169,12 @@ SteerResult steerOnFloor(const SteerCase& sc) {
   while (first_bent > 0 && !(bend[static_cast<std::size_t>(first_bent - 1)] < 0.05 * peak)) --first_bent;
   r.bent_length_m = sc.length_m - first_bent * c.robot.link_length_m;
   const double w = model::evertedMassPerLength(c.robot) * sc.gravity_mps2;
-  r.predicted_m = model::frictionLimitedSteeredLength(c.robot, sc.p_a_pa, in.body_pressure_pa, in.tail_tension_n, sc.mu, w);
   r.reference = sameLawProfile(c.robot, sc.p_a_pa, in.body_pressure_pa, in.tail_tension_n, sc.mu, w);
   std::printf("L = %.0f m, p_a = %.0f Pa, mu = %.2f, w = %.3f N/m, h = %.0f ms: tip lateral %.3f m (same law %.3f, "
               "|move| %.3f), steered %.2f m (same law %.2f), bent %.2f m (same law %.2f; closed form s_b %.2f), "
               "proximal body moved <= %.3f m\n", sc.length_m, sc.p_a_pa, sc.mu, w, 1e3 * sc.h_s, r.tip_lateral_m,
               r.reference.tip_lateral_m, r.tip_motion_m, r.steered_length_m, r.reference.steered_length_m,
-              r.bent_length_m, r.reference.bent_length_m, r.predicted_m, r.proximal_motion_m);
+              r.bent_length_m, r.reference.bent_length_m, r.reference.held_from_m, r.proximal_motion_m);
   return r;
 }
 
@@ -221,7 +219,7 @@ TEST(SteerableLength, SquareRootOfActuatorMoment) {
     EXPECT_GE(r.bent_length_m, previous) << p_a;  // measured to one link (2.5 cm): equal is possible
     previous = r.bent_length_m;
     const double w = model::evertedMassPerLength(model::competitionRobot()) * 9.81;
-    moments.push_back(0.25 * c.mu * w * r.predicted_m * r.predicted_m);  // M_a of the closed form
+    moments.push_back(0.25 * c.mu * w * r.reference.held_from_m * r.reference.held_from_m);  // M_a of the closed form
     lengths.push_back(r.bent_length_m);
   }
   const double slope = logLogSlope(moments, lengths);
@@ -311,7 +309,7 @@ TEST(SteerableLength, DISABLED_FullSteeringPressureSteersOnlyTheDistalPart) {
     }
     for (const SteerResult& r : results) {
       std::printf("%s, full pressure: tip moved %.2f m, bent over %.2f m (closed form %.2f m, the paper ~1 m)\n",
-                  archaeology ? "archaeology" : "competition", r.tip_motion_m, r.bent_length_m, r.predicted_m);
+                  archaeology ? "archaeology" : "competition", r.tip_motion_m, r.bent_length_m, r.reference.held_from_m);
       EXPECT_NEAR(r.tip_motion_m / mean_motion, 1.0, 0.25);
       EXPECT_LT(r.proximal_motion_m, 0.5 * r.tip_motion_m);
     }
