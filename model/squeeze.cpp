@@ -35,8 +35,16 @@ double sideForcePerLength(double pressure_pa, double radius_m, double indentatio
   return pressure_pa * squareSection(radius_m, side).contact_width_m;
 }
 
+double squeezeStiffnessPerLength(double pressure_pa, double radius_m) {
+  return pressure_pa * minimumSquareSide(radius_m) / maximumIndentation(radius_m);
+}
+
 double linkContactStiffness(double pressure_pa, double radius_m, double link_length_m) {
-  return pressure_pa * minimumSquareSide(radius_m) * link_length_m / maximumIndentation(radius_m);
+  return squeezeStiffnessPerLength(pressure_pa, radius_m) * link_length_m;
+}
+
+double tipEndContactStiffness(double pressure_pa, double radius_m) {
+  return squeezeStiffnessPerLength(pressure_pa, radius_m) * radius_m;
 }
 
 double tipEntryResistance(double stiffness_npm, double radius_m, double side_m) {

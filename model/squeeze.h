@@ -9,10 +9,13 @@
 //  * a convex curve inside a square of side a has perimeter <= 4 a, so below a_min = L / 4 = pi R / 2 the tube can
 //    only enter by folding inward against the pressure: the indentation per side has a limit
 //    delta_max = R - a_min / 2 = R (1 - pi / 4), where the side force reaches P a_min (the fold limit).
-// Rigid capsules carry this as a linear contact spring per link whose force at delta_max equals the law's
-// (secant stiffness k = P a_min l / delta_max = P l pi / (2 - pi / 2)), so the stiffness scales with P.
+// Rigid capsules carry this as linear contact springs whose force at delta_max equals the law's: a secant stiffness
+// per unit tube length k' = P a_min / delta_max = P pi / (2 - pi / 2), independent of R, so it scales with P and a
+// contact carries k' times the length of tube it stands for (a link's l, shared among its points; the rounded end's
+// R, below), never a per-link constant.
 // Whether the growing tip gets in is then a force balance at the hole's entry edges: the hemispherical end of a
-// capsule of radius R pressed against the four edges of a square hole of side a (indentation delta = R - a / 2)
+// capsule of radius R (axial extent R: its sections, each with the same k' whatever their radius, add up to k' R)
+// pressed against the four edges of a square hole of side a (indentation delta = R - a / 2)
 // meets an axial reaction that peaks before the cap's equator reaches the edge plane; the tip passes if its thrust
 // (p pi R^2 minus tail tension) exceeds that peak, and stalls before the hole otherwise.
 // Units: SI (m, Pa, N, N/m). No state; pure functions.
@@ -38,8 +41,12 @@ double maximumIndentation(double radius_m);
 // (side a = 2 (R - delta)): P w. Beyond delta_max the law is not defined (folds): returns P a_min there.
 double sideForcePerLength(double pressure_pa, double radius_m, double indentation_m);
 
-// Secant contact stiffness [N/m] of a capsule link of length l at gauge pressure P: P a_min l / delta_max.
+// Secant squeeze stiffness per unit tube length [N/m per m of tube] at gauge pressure P: P a_min / delta_max.
+double squeezeStiffnessPerLength(double pressure_pa, double radius_m);
+// Secant contact stiffness [N/m] of a length l of tube (a capsule link): P a_min l / delta_max.
 double linkContactStiffness(double pressure_pa, double radius_m, double link_length_m);
+// Secant contact stiffness [N/m] of the tube's hemispherical end: the per-length stiffness over its axial extent R.
+double tipEndContactStiffness(double pressure_pa, double radius_m);
 
 // Peak axial reaction [N] on a hemispherical capsule end of radius R, centred on the axis of a square hole of
 // side a, from linear contact springs of stiffness k at the four entry edges (one contact per edge, edge at

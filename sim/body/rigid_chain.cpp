@@ -1,5 +1,6 @@
 #include "sim/body/rigid_chain.h"
 
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <numbers>
@@ -198,7 +199,14 @@ void RigidChain::beforeSolve(btPersistentManifold** manifolds, int count) {
       }
     }
   }
-  // Pass 2: squeezed pieces' points get the squeeze law's spring (the piece's seeded values), the others are rigid.
+  // Pass 2: squeezed pieces' points get the squeeze law's spring, the others are rigid. A point carries the
+  // per-length stiffness times the tube it stands for (model/squeeze.h), so the squeeze does not depend on the
+  // link length: a piece's side stands for its l, shared among its compliant points in the manifold; the capless
+  // tip's hemispherical end stands for R, shared among its points on the end. Each point gets its share of the
+  // critical damping of the piece's mass on that stiffness.
+  const double k_side = contactStiffness();
+  const double k_end = model::tipEndContactStiffness(contact_pressure_pa_, geometry_.radius_m);
+  const std::size_t tip = pieces_.size() - 1;
   for (int m = 0; m < count; ++m) {
     btPersistentManifold* pm = manifolds[m];
     const btCollisionObject* vine = vineOf(pm);
@@ -206,15 +214,29 @@ void RigidChain::beforeSolve(btPersistentManifold** manifolds, int count) {
     const std::size_t i = static_cast<std::size_t>(vine->getUserIndex());
     const bool squeezable = i < pieces_.size() &&
                             (vine->getCollisionFlags() & btCollisionObject::CF_HAS_CONTACT_STIFFNESS_DAMPING) != 0;
+    std::array<bool, MANIFOLD_CACHE_SIZE> compliant{};
+    std::array<bool, MANIFOLD_CACHE_SIZE> on_end{};
+    int n_side = 0;
+    int n_end = 0;
     for (int c = 0; c < pm->getNumContacts(); ++c) {
       btManifoldPoint& cp = pm->getContactPoint(c);
-      if (squeezable && (squeezed_[i] != 0 || -cp.getDistance() > kSqueezedDepthM)) {
-        cp.m_combinedContactStiffness1 = vine->getContactStiffness();
-        cp.m_combinedContactDamping1 = vine->getContactDamping();
-        cp.m_contactPointFlags |= BT_CONTACT_FLAG_CONTACT_STIFFNESS_DAMPING;
-      } else {
+      compliant[c] = squeezable && (squeezed_[i] != 0 || -cp.getDistance() > kSqueezedDepthM);
+      if (!compliant[c]) {
         cp.m_contactPointFlags &= ~BT_CONTACT_FLAG_CONTACT_STIFFNESS_DAMPING;
+        continue;
       }
+      const btVector3& local = vine == pm->getBody0() ? cp.m_localPointA : cp.m_localPointB;
+      on_end[c] = i == tip && local.x() > 0.5 * geometry_.link_length_m;
+      ++(on_end[c] ? n_end : n_side);
+    }
+    for (int c = 0; c < pm->getNumContacts(); ++c) {
+      if (!compliant[c]) continue;
+      btManifoldPoint& cp = pm->getContactPoint(c);
+      const double whole = on_end[c] ? k_end : k_side;
+      const double share = 1.0 / (on_end[c] ? n_end : n_side);
+      cp.m_combinedContactStiffness1 = whole * share;
+      cp.m_combinedContactDamping1 = 2.0 * std::sqrt(whole * massOf(i == tip)) * share;
+      cp.m_contactPointFlags |= BT_CONTACT_FLAG_CONTACT_STIFFNESS_DAMPING;
     }
   }
 }

@@ -23,8 +23,9 @@
 // Masses (never inflated): link = m' l with m' = evertedMassPerLength; tip body = m' l / 2 (the mean of the tip
 // segment s in [0, l] over a spawn cycle) + tip cap; thin-walled tube inertia I_x = m R^2, I_yz = m (R^2/2 + l^2/12).
 // Contact compliance (model/squeeze.h): a piece pressed from opposite sides (a hole, a gap) meets its contacts
-// through a linear spring with the stiffness of an inflated membrane link at the current body pressure (secant of
-// the constant-perimeter squeeze law up to the fold limit) and critical damping for the piece's mass; a piece
+// through linear springs with the squeeze law's stiffness per unit length at the current body pressure (secant of
+// the constant-perimeter law up to the fold limit) times the tube each point stands for (a side: l shared among its
+// points; the capless tip's rounded end: R), and their share of critical damping for the piece's mass; a piece
 // touched from one side only has rigid contact (rigid_chain.cpp says why), so the body can squeeze into openings narrower than 2R as far
 // as its pressure-limited thrust pushes it, and no further. At zero pressure the contact is Bullet's rigid one.
 // Friction: links have Coulomb friction in every direction and rolling resistance about their own axis only; the
@@ -88,7 +89,7 @@ class RigidChain final : public ChainBackend, private ContactModifier {
   // implied by its hold force (VineBody passes hold = p pi R^2 / 2).
   void setBodyPressure(double pressure_pa) override;
   double contactPressure() const override { return contact_pressure_pa_; }
-  double contactStiffness() const;  // per piece at the current pressure [N/m]; 0 at p <= 0 (rigid contact)
+  double contactStiffness() const;  // a piece's side at the current pressure [N/m]; 0 at p <= 0 (rigid contact)
 
   // Pieces closer than this along the chain never collide with each other.
   int collisionSkip() const { return filter_.skip; }

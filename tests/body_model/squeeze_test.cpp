@@ -75,10 +75,23 @@ TEST(Squeeze, TipEntryResistanceMatchesBruteForceAndSmallIndentationLimit) {
   EXPECT_EQ(tipEntryResistance(k, kR, 0.05), 0.0);
 }
 
+TEST(Squeeze, EndStiffnessIsThePerLengthStiffnessOverTheEndsAxialExtent) {
+  // k' = P pi / (2 - pi/2) = 14e3 * 7.31837 = 102457 N/m per m of tube, whatever R; a link carries k' l, the
+  // hemispherical end k' R (its sections over its axial extent R), neither depending on the other's length.
+  const double per_length = kP * std::numbers::pi / (2.0 - 0.5 * std::numbers::pi);
+  EXPECT_NEAR(squeezeStiffnessPerLength(kP, kR), per_length, 1e-9 * per_length);
+  EXPECT_NEAR(squeezeStiffnessPerLength(kP, 0.0375), per_length, 1e-9 * per_length);
+  for (double l : {0.0125, 0.025, 0.05}) {
+    EXPECT_NEAR(linkContactStiffness(kP, kR, l), per_length * l, 1e-9 * per_length);
+  }
+  EXPECT_NEAR(tipEndContactStiffness(kP, kR), per_length * kR, 1e-9 * per_length);
+  EXPECT_NEAR(tipEndContactStiffness(kP, 2.0 * kR), 2.0 * tipEndContactStiffness(kP, kR), 1e-9 * per_length);
+}
+
 TEST(Squeeze, CompetitionThresholdBetweenThreeAndFourCentimetres) {
-  // Thrust p pi R^2 = 14e3 * pi * 0.025^2 = 27.489 N against the entry resistance with the link stiffness: the
+  // Thrust p pi R^2 = 14e3 * pi * 0.025^2 = 27.489 N against the entry resistance with the end's stiffness: the
   // paper's 4 cm passes, 3 cm does not (issue 5); the resistance at the threshold equals the thrust.
-  const double k = linkContactStiffness(kP, kR, kL);
+  const double k = tipEndContactStiffness(kP, kR);
   const double thrust = kP * std::numbers::pi * kR * kR;
   const double a = smallestPassableSide(k, kR, thrust);
   EXPECT_GT(a, 0.030);
@@ -88,7 +101,7 @@ TEST(Squeeze, CompetitionThresholdBetweenThreeAndFourCentimetres) {
   EXPECT_GT(tipEntryResistance(k, kR, 0.030), thrust);
   // Both the stiffness and the thrust scale with p: the threshold side is pressure independent, as the perimeter
   // argument (a_min = pi R / 2) is.
-  EXPECT_NEAR(smallestPassableSide(linkContactStiffness(4e3, kR, kL), kR, 4e3 * std::numbers::pi * kR * kR), a,
+  EXPECT_NEAR(smallestPassableSide(tipEndContactStiffness(4e3, kR), kR, 4e3 * std::numbers::pi * kR * kR), a,
               1e-9);
 }
 
