@@ -6,4 +6,5 @@ list(APPEND VINE_MODEL_SOURCES
   steering_equilibrium.cpp
   growth_kinematics.cpp
   beam_analytics.cpp
-  squeeze.cpp)
+  squeeze.cpp
+  tail_tension.cpp)

@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "model/beam_analytics.h"
+#include "model/tail_tension.h"
 
 namespace vine::model::base_station {
 
@@ -34,9 +35,9 @@ double inversionBaseTension(const BaseStationParams& p, double p_body_pa, const 
 
 double effectiveYield(const BaseStationParams& p, const TailLoad& load, double base_tension_n) {
   const double a = bodyArea(p);
-  return p.growth.yield_pa + (2.0 / a) * (std::max(0.0, base_tension_n) *
-                                              std::exp(p.growth.capstan_mu * load.turning_angle_rad) +
-                                          p.growth.tail_drag_npm * load.length_m);
+  const TailFriction friction{p.growth.capstan_mu, p.growth.tail_drag_npm};
+  return p.growth.yield_pa + (2.0 / a) * tailTensionAt(friction, TailSlide::kGrowing, base_tension_n,
+                                                       load.turning_angle_rad, load.length_m);
 }
 
 double tipForceCap(const BaseStationParams& p, double p_body_pa, const TailLoad& load, double base_tension_n) {

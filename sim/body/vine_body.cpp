@@ -65,7 +65,23 @@ VineBody::VineBody(ChainBackend& chain, const model::RobotDescription& robot, co
 double VineBody::thrustLimit() const {
   const double end_load =
       std::max(0.0, inputs_.body_pressure_pa) * std::numbers::pi * robot_.body_radius_m * robot_.body_radius_m;
-  return std::max(0.0, end_load - std::max(0.0, inputs_.tail_tension_n));
+  return std::max(0.0, end_load - tip_tail_tension_n_);
+}
+
+void VineBody::updateTailTension(const BodyInputs& in) {
+  const int n = chain_.links();
+  tail_tension_n_.resize(static_cast<std::size_t>(n + 1));
+  // The body's turning between the base and joint j: the bend angles of the joints before it. The tip's sliding
+  // joint (j = n) turns the tail too, but the plant's Theta (Twin::senseBody) sums the link joints only, and the
+  // tip's tension is the one the plant balances, so it is left out here as there.
+  double turned = 0.0;
+  for (int j = 0; j <= n; ++j) {
+    tail_tension_n_[static_cast<std::size_t>(j)] =
+        model::tailTensionAt(in.tail_friction, in.tail_slide, in.tail_tension_n, turned, j * link_length_m_);
+    if (j < n) turned += curvatureOf(chain_.jointRotation(j), link_length_m_).norm() * link_length_m_;
+  }
+  tip_tail_tension_n_ =
+      model::tailTensionAt(in.tail_friction, in.tail_slide, in.tail_tension_n, turned, growth_.grownLength());
 }
 
 double VineBody::holdingTension() const {
@@ -73,15 +89,15 @@ double VineBody::holdingTension() const {
          robot_.body_radius_m;
 }
 
-Eigen::Vector3d VineBody::netJointMoment(const Eigen::Vector3d& rotation, const BodyInputs& in) const {
-  const Eigen::Vector2d m =
-      actuators_.netMoment(curvatureOf(rotation, link_length_m_), in.actuator_pressure_pa, in.body_pressure_pa,
-                           in.tail_tension_n);
+Eigen::Vector3d VineBody::netJointMoment(int joint, const Eigen::Vector3d& rotation, const BodyInputs& in) const {
+  const Eigen::Vector2d m = actuators_.netMoment(curvatureOf(rotation, link_length_m_), in.actuator_pressure_pa,
+                                                 in.body_pressure_pa, tailTension(joint));
   return torqueOf(-twist_stiffness_nm_ * rotation.x(), m);
 }
 
 void VineBody::prepare(const BodyInputs& inputs, double h_s) {
   inputs_ = inputs;
+  updateTailTension(inputs);
   const double thrust = thrustLimit();
   // Hold: the tail can restrain the tip with the stall tail tension p A / 2 (notes 1, Coad 2020).
   const double hold = holdingTension();
@@ -89,7 +105,7 @@ void VineBody::prepare(const BodyInputs& inputs, double h_s) {
   // the holding tension and the tail tension that arrives at the tip. A fully retracted body stops at zero length.
   double speed = inputs.growth_speed_mps;
   if (speed < 0.0 && growth_.links() == 0) speed = std::max(speed, -std::max(0.0, chain_.tipExtension()) / h_s);
-  const double pull = speed < 0.0 ? std::max(hold, inputs.tail_tension_n) : hold;
+  const double pull = speed < 0.0 ? std::max(hold, tip_tail_tension_n_) : hold;
   chain_.setGrowthMotor(speed, thrust, pull);
   chain_.setBodyPressure(inputs.body_pressure_pa);
   const auto& pa = inputs.actuator_pressure_pa;
@@ -104,7 +120,8 @@ void VineBody::prepare(const BodyInputs& inputs, double h_s) {
     if (a_frozen && chain_.frozen(j)) continue;
     const Eigen::Vector3d rot = chain_.jointRotation(j);
     const Eigen::Vector2d kappa = curvatureOf(rot, link_length_m_);
-    const Eigen::Vector2d m = actuators_.netMoment(kappa, pa, inputs.body_pressure_pa, inputs.tail_tension_n);
+    const double tension = tailTension(j);
+    const Eigen::Vector2d m = actuators_.netMoment(kappa, pa, inputs.body_pressure_pa, tension);
     double& tangent = tangent_[static_cast<std::size_t>(j)];
     if (!steering) {
       tangent = body_tangent;
@@ -118,7 +135,7 @@ void VineBody::prepare(const BodyInputs& inputs, double h_s) {
         for (double sign : {1.0, -1.0}) {
           Eigen::Vector2d k2 = kappa;
           k2[axis] += sign * d;
-          col2 = std::max(col2, (actuators_.netMoment(k2, pa, inputs.body_pressure_pa, inputs.tail_tension_n) - m)
+          col2 = std::max(col2, (actuators_.netMoment(k2, pa, inputs.body_pressure_pa, tension) - m)
                                         .squaredNorm());
         }
         frob2 += col2;
@@ -171,7 +188,7 @@ bool VineBody::loadsExceedHold(int i, const Hold& hold, const Eigen::Vector3d& n
     const double sign = piece_is_b ? 1.0 : -1.0;
     if (frozenPiece(j - 1) && frozenPiece(j)) continue;
     boundary = true;
-    moment += sign * chain_.jointBasis(j) * netJointMoment(chain_.jointRotation(j), inputs_);
+    moment += sign * chain_.jointBasis(j) * netJointMoment(j, chain_.jointRotation(j), inputs_);
     const JointLoad load = chain_.jointLoad(j);
     const Eigen::Vector3d f = -sign * load.force_n;
     force += f;

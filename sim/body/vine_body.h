@@ -24,6 +24,7 @@
 #include "model/growth_kinematics.h"
 #include "model/pouch_motor.h"
 #include "model/robot_description.h"
+#include "model/tail_tension.h"
 #include "sim/body/body_state.h"
 #include "sim/body/chain_backend.h"
 
@@ -33,10 +34,14 @@ struct BodyInputs {
   double growth_speed_mps = 0.0;                    // commanded tip speed [m/s] (< 0: inversion, retraction)
   double body_pressure_pa = 0.0;                    // body gauge pressure
   std::array<double, 3> actuator_pressure_pa{};     // the three series pouch motors, gauge
-  // Tension [N] of the inverted tail where it leaves the tip (>= 0; 0: the spool lets it run free). The pressure
-  // end-load p pi R^2 on the tip is shared between the tail and whatever the tip pushes (notes 2.2, 2.7), so the
-  // thrust available to push the tip forward is p pi R^2 - tail tension.
+  // Tension [N] of the inverted tail at the base, the spool's (>= 0; 0: the spool lets it run free). With how the
+  // tail slides and what it slides against it gives the tension along the body (model/tail_tension.h), which each
+  // section's wall carries beside the pressure end-load (model/pouch_motor.h). The end-load p pi R^2 on the tip is
+  // shared between the tail and whatever the tip pushes (notes 2.2, 2.7), so the thrust available to push the tip
+  // forward is p pi R^2 less the tension where the tail leaves the tip.
   double tail_tension_n = 0.0;
+  model::TailSlide tail_slide = model::TailSlide::kHeld;
+  model::TailFriction tail_friction;
 };
 
 // Freezing: a link far from the tip that rests in contact with static geometry is made static and its joints to frozen
@@ -84,11 +89,19 @@ class VineBody {
   // Curvature toward-vector of joint j [1/m] in its frame's (y, z), and twist [rad].
   Eigen::Vector2d jointCurvature(int joint) const;
   double tipThrust() const { return chain_.tipThrust(); }
-  double thrustLimit() const;                // max(0, p pi R^2 - tail tension) at the last inputs [N]
+  double thrustLimit() const;                // max(0, p pi R^2 - tail tension at the tip) at the last inputs [N]
+  // The tail's tension at joint j [N] (j l from the base), as the last prepare() found it; a joint born since, at the
+  // tip, has the tip's.
+  double tailTension(int joint) const {
+    const auto j = static_cast<std::size_t>(joint);
+    return j < tail_tension_n_.size() ? tail_tension_n_[j] : tip_tail_tension_n_;
+  }
   const model::RobotDescription& robot() const { return robot_; }
 
  private:
-  Eigen::Vector3d netJointMoment(const Eigen::Vector3d& rotation, const BodyInputs& in) const;
+  Eigen::Vector3d netJointMoment(int joint, const Eigen::Vector3d& rotation, const BodyInputs& in) const;
+  // The tail's tension at every joint and at the tip, from the inputs and the joints' bend angles.
+  void updateTailTension(const BodyInputs& in);
   double holdingTension() const;  // p pi R^2 / 2 at the last inputs [N]
   void updateFreezing(double h_s);
   // Whether the loads on frozen piece i, from its active neighbours and the law at its joints, exceed what held it.
@@ -109,6 +122,8 @@ class VineBody {
   double twist_stiffness_nm_;
   std::int64_t steps_ = 0;
   BodyInputs inputs_;
+  std::vector<double> tail_tension_n_;  // per joint: the tail's tension there [N]
+  double tip_tail_tension_n_ = 0.0;       // where the tail leaves the tip [N]
   std::vector<double> tangent_;  // per joint: implicit bending stiffness estimate [N m^2] (times l: per joint)
   std::vector<double> rest_time_s_;
   std::vector<double> hold_force_n_;          // per piece: mu N when it froze [N]

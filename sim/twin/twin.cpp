@@ -37,7 +37,8 @@ Twin::Twin(const TwinConfig& config)
       station_(config.station, initialStation(config)),
       body_(config.body),
       h_s_(config.physics_step_s),
-      steps_per_control_(stepsPerControl(config)) {}
+      steps_per_control_(stepsPerControl(config)),
+      tail_friction_{config.station.growth.capstan_mu, config.station.growth.tail_drag_npm} {}
 
 void Twin::step(const controller::ControllerInput& readings) {
   // 1. Controller at its own period; outputs held in between.
@@ -62,6 +63,11 @@ void Twin::step(const controller::ControllerInput& readings) {
   inputs.body_pressure_pa = s.p_body_pa;
   inputs.actuator_pressure_pa = s.p_act_pa;
   inputs.tail_tension_n = s.tail_tension_n;
+  // BaseStationState::motion: -1 paying out (the tail slides tip-ward), +1 winding in (inverting), 0 stuck.
+  inputs.tail_slide = s.motion < 0   ? model::TailSlide::kGrowing
+                      : s.motion > 0 ? model::TailSlide::kInverting
+                                     : model::TailSlide::kHeld;
+  inputs.tail_friction = tail_friction_;
   // 4. Bullet.
   body_.step(inputs, h_s_);
   // 5. Sensors.

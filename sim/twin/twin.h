@@ -97,6 +97,7 @@ class Twin {
   BodyFeedback feedback_{};
   double h_s_;
   int steps_per_control_;
+  model::TailFriction tail_friction_;  // the station's capstan and drag, for the tail's tension along the body
   std::int64_t steps_ = 0;
   CommandOverride override_;
   StepProfiler* profiler_ = nullptr;

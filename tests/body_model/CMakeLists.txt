@@ -5,5 +5,6 @@ vinesim_add_test(test_body_model
   steering_equilibrium_test.cpp
   growth_kinematics_test.cpp
   beam_analytics_test.cpp
-  squeeze_test.cpp)
+  squeeze_test.cpp
+  tail_tension_test.cpp)
 target_link_libraries(test_body_model PRIVATE vine_model)

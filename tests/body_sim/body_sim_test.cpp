@@ -7,6 +7,7 @@
 #include <numbers>
 #include <vector>
 
+#include "model/base_station/station_params.h"
 #include "model/beam_analytics.h"
 #include "model/bending_law.h"
 #include "model/robot_description.h"
@@ -48,7 +49,7 @@ TEST(BodySim, EversionLeavesGrownLinksInPlace) {
   VineSim sim(config(0.025, 0.5, true, R));
   sim.addGroundPlane(0.0, SurfaceProperties{0.5});
   const BodyInputs in = inputs(0.1, 10e3);
-  run(sim, BodyInputs{0.0, 10e3, {}}, 0.2);  // settle on the floor
+  run(sim, inputs(0.0, 10e3), 0.2);  // settle on the floor
   const int n0 = sim.body().links();
   std::vector<Eigen::Vector3d> start;
   for (int i = 0; i < n0; ++i) start.push_back(sim.body().piecePosition(i));
@@ -152,7 +153,7 @@ Cantilever collapseLength(double p_pa, double link_length_m) {
     return m;
   };
   const BodyInputs in = inputs(0.2, p_pa);
-  run(sim, BodyInputs{0.0, p_pa, {}}, 0.5);
+  run(sim, inputs(0.0, p_pa), 0.5);
   while (sim.body().grownLength() < 4.0 && root_moment() < 0.95 * m_c) run(sim, in, 0.05);
   return {sim.body().grownLength(), 10.0 - sim.body().tipPosition().z()};
 }
@@ -289,6 +290,80 @@ TEST(BodySim, PressureRatioCurvature) {
   double worst = 0.0;
   for (int j = 0; j <= sim.body().links(); ++j) worst = std::max(worst, sim.body().jointCurvature(j).norm());
   EXPECT_LT(worst, 1e-3);  // 1e-3 /m: round-off of the pose-derived joint angles; the law gives exactly 0
+}
+
+// The tail's tension along the body (issue 12, model/tail_tension.h). A growing tail at base tension T_b gathers
+// capstan friction round the body's turns, so the further a section is from the base, the more of the pressure
+// end-load its tail takes and the less its wall carries, and the free curvature it bends to follows that section's
+// tension. One actuator at P_a = P bends a 1 m body in free space: in each half (end joints left out) the mean of
+// the joints' curvatures is within 10 % of the mean of the model's equilibrium curvatures at the tensions the body
+// reports there, and the growing tail's distal half bends more than its proximal half by the model's ratio (within
+// 5 %); a held tail, the spool's tension all along, bends both halves alike.
+struct Halves {
+  double proximal_per_m = 0.0;  // mean joint curvature, Bullet
+  double distal_per_m = 0.0;
+  double proximal_model_per_m = 0.0;  // mean of model::equilibriumCurvature at the joints' tensions
+  double distal_model_per_m = 0.0;
+};
+
+Halves curvatureHalves(model::TailSlide slide) {
+  VineSimConfig c = config(0.025, 1.0, false, 0.0);
+  c.freeze.enabled = false;
+  // The statics are what is compared: the free 1 m chain swings about them for seconds at the robot's light joint
+  // damping (the proximal joints, carrying the swinging distal part, by +-10 %), so the test damps it 20x harder.
+  c.robot.bending_damping_nm2s_per_rad *= 20.0;
+  VineSim sim(c);
+  const double p = 14e3;
+  BodyInputs in = inputs(0.0, p, p, 0.0, 0.0);
+  const model::base_station::BaseStationParams station = model::base_station::competitionStation();
+  in.tail_tension_n = 5.0;
+  in.tail_slide = slide;
+  in.tail_friction = {station.growth.capstan_mu, station.growth.tail_drag_npm};
+  run(sim, in, 3.0);  // the free chain swings slowly (light joint damping): settle 3 s, then average 1 s
+  const int n = sim.body().links();
+  std::vector<double> sum(static_cast<std::size_t>(n + 1), 0.0);
+  for (int k = 0; k < 100; ++k) {
+    run(sim, in, 0.01);
+    for (int j = 0; j <= n; ++j) sum[static_cast<std::size_t>(j)] += sim.body().jointCurvature(j).norm() / 100.0;
+  }
+  Halves h;
+  const int first = 2;
+  const int last = n - 2;
+  const int middle = (first + last) / 2;
+  for (int j = first; j <= last; ++j) {
+    const double model_k =
+        model::equilibriumCurvature(c.robot, in.actuator_pressure_pa, p, sim.body().tailTension(j)).norm();
+    const bool proximal = j < middle;
+    (proximal ? h.proximal_per_m : h.distal_per_m) += sum[static_cast<std::size_t>(j)];
+    (proximal ? h.proximal_model_per_m : h.distal_model_per_m) += model_k;
+  }
+  const double np = middle - first;
+  const double nd = last - middle + 1;
+  h.proximal_per_m /= np;
+  h.proximal_model_per_m /= np;
+  h.distal_per_m /= nd;
+  h.distal_model_per_m /= nd;
+  std::printf("tail %s: curvature proximal %.3f /m (model %.3f), distal %.3f /m (model %.3f), tension %.2f N at the "
+              "base joint, %.2f N at the last\n",
+              slide == model::TailSlide::kGrowing ? "growing" : "held", h.proximal_per_m, h.proximal_model_per_m,
+              h.distal_per_m, h.distal_model_per_m, sim.body().tailTension(0), sim.body().tailTension(n));
+  return h;
+}
+
+TEST(BodySim, EachSectionBendsAtItsOwnTailTension) {
+  for (model::TailSlide slide : {model::TailSlide::kGrowing, model::TailSlide::kHeld}) {
+    const Halves h = curvatureHalves(slide);
+    EXPECT_NEAR(h.proximal_per_m / h.proximal_model_per_m, 1.0, 0.1);
+    EXPECT_NEAR(h.distal_per_m / h.distal_model_per_m, 1.0, 0.1);
+    const double ratio = h.distal_per_m / h.proximal_per_m;
+    EXPECT_NEAR(ratio / (h.distal_model_per_m / h.proximal_model_per_m), 1.0, 0.05);
+    if (slide == model::TailSlide::kGrowing) {
+      // The case has a gradient to show: more than the 5 % the ratio is checked to, which the held tail's 1.0 meets.
+      EXPECT_GT(h.distal_model_per_m / h.proximal_model_per_m, 1.05);
+    } else {
+      EXPECT_NEAR(ratio, 1.0, 0.05);
+    }
+  }
 }
 
 // Link-length independence (issue 3): the discretisation length l is a numerical choice, so halving or doubling it
