@@ -129,9 +129,6 @@ void WarmStartSolver::includeExternalTorqueInFrictionRows() {
       btSolverConstraint& row = pool[i];
       const btSolverBody& a = m_tmpSolverBodyPool[row.m_solverBodyIdA];
       const btSolverBody& b = m_tmpSolverBodyPool[row.m_solverBodyIdB];
-      // Not on squeezed (compliant) contacts: with the term there, a tip squeezed into a hole gets no thrust from the
-      // growth motor and backs out (Aperture tests; docs/design/steering.md). The cause is not found.
-      if (m_tmpSolverContactConstraintPool[row.m_frictionIndex].m_cfm > 0.0) continue;
       const btScalar missing = row.m_relpos1CrossNormal.dot(a.m_externalTorqueImpulse) +
                                row.m_relpos2CrossNormal.dot(b.m_externalTorqueImpulse);
       row.m_rhs -= missing * row.m_jacDiagABInv;
@@ -453,6 +450,13 @@ void WarmStartSolver::projectFrictionCones() {
 btScalar WarmStartSolver::solveGroupCacheFriendlyFinish(btCollisionObject** bodies, int num_bodies,
                                                         const btContactSolverInfo& info) {
   sampledLap(profiler_, Phase::kPgsIterations);  // the last iteration's sweep
+  // The iterations end with a PGS sweep, in which each contact row sees only its own piece's mass; on the light
+  // squeezed links behind a tip in a hole one sweep moved the joint rows off by 0.1-0.3 m/s (the growth motor's
+  // row, at an impulse of 0), and the tip backed out of the hole (docs/design/steering.md). One more chain solve,
+  // with the tip's contacts, ends the step with the joints exact for the contacts' last impulses.
+  solveChainBlock();
+  solveTipContacts();
+  sampledLap(profiler_, Phase::kChainSolve);
   const VineJoint* previous = nullptr;
   int row_index = 0;
   for (int i = 0; i < m_tmpSolverNonContactConstraintPool.size(); ++i) {

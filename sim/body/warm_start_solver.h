@@ -1,6 +1,6 @@
 // WarmStartSolver: Bullet's sequential-impulse (PGS) solver in which the VineJoint rows of the chain are solved
-// exactly, as one block-tridiagonal system (block LDL^T, O(N)), inside every iteration, warm-started from the last
-// step. The normal rows of the tip's contacts with static geometry form one small LCP solved with the whole chain
+// exactly, as one block-tridiagonal system (block LDL^T, O(N)), inside every iteration and once more after the last
+// one, warm-started from the last step. The normal rows of the tip's contacts with static geometry form one small LCP solved with the whole chain
 // responding; friction rows stay with PGS and are projected onto the Coulomb cone
 // after every iteration. The fixed point of every row is the one PGS converges to: only convergence changes.
 // Why, and the measurements: docs/design/solver.md.
@@ -65,8 +65,7 @@ class WarmStartSolver final : public btSequentialImpulseConstraintSolver {
     Matrix6 lower;                    // W_i = L_i S_{i-1}^-1 (L_i: coupling of joint i to joint i-1)
     Eigen::LLT<Matrix6> pivot;        // Cholesky factor of the Schur complement S_i
   };
-  // Adds the external torques' impulse to the friction rows' target velocity (one-sided contacts), as Bullet does for
-  // its other rows.
+  // Adds the external torques' impulse to the friction rows' target velocity, as Bullet does for its other rows.
   void includeExternalTorqueInFrictionRows();
   void buildChainBlock();
   void solveChainBlock();

@@ -88,11 +88,11 @@ TEST(Aperture, RigidCapStopsTheSqueeze) {
 
 // The threshold is a property of the body, not of its discretisation: the smallest passable side, bisected to 0.5 mm
 // between 2 and 5 cm (wall friction 0.5), at 1.25 and 5 cm links within 10 % of its value at 2.5 cm (issue 12).
-// Disabled, an open miss: with the squeeze stiffness per unit length (model/squeeze.h: the tip's end carries k' R,
-// a side its k' l shared among its points) measured 3.38 / 3.34 / 4.27 cm at 1.25 / 2.5 / 5 cm links (per-link
-// stiffness: 2.77 / 3.34 / 4.09). At 5 cm the tip enters a 3.5 cm hole and then the squeezed links behind it tumble
-// (25-105 rad/s) and push it back out (docs/design/steering.md).
-TEST(Aperture, DISABLED_ThresholdIsLinkLengthIndependent) {
+// It holds with the squeeze stiffness per unit length (model/squeeze.h: the tip's end carries k' R, a side its k' l
+// shared among its points) and the chain solved once more after the last PGS sweep (warm_start_solver.h); with a
+// per-link stiffness it was 2.77 / 3.34 / 4.09 cm, and without that last solve the 5 cm body's squeezed links pushed
+// its tip back out of holes it had entered (docs/design/steering.md).
+TEST(Aperture, ThresholdIsLinkLengthIndependent) {
   const auto threshold = [](double link_m) {
     model::RobotDescription robot = model::competitionRobot();
     robot.link_length_m = link_m;
