@@ -56,9 +56,10 @@ SlipCount countFrictionAlongSlip(VineSim& sim, double slip_threshold_mps) {
 
 // A 3 m competition body on the floor (mu 0.5), one actuator stepped to 1 kPa: every link-floor contact sliding faster
 // than 0.2 mm/s at the end of a step, over the 2 s the body takes to stop, has its friction against its slip.
-// Disabled, an open miss: measured 235 of 10974 sliding contact-steps (2.1 %) with the friction along the slip. Before
-// the friction rows saw the joints' torques about half of them had it, on the cone, and the body never stopped
-// (docs/design/steering.md).
+// Disabled, an open miss: measured 47 of 10648 sliding contact-steps (0.44 %) with the friction along the slip (235 of
+// 10974 before the chain was solved once more after the last PGS sweep, which moves the bodies after the friction
+// rows' last update). Before the friction rows saw the joints' torques about half of them had it, on the cone, and
+// the body never stopped (docs/design/steering.md).
 TEST(LinkFriction, DISABLED_SlidingContactsFrictionOpposesTheirSlip) {
   VineSimConfig c;
   c.robot = model::competitionRobot();
