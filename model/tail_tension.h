@@ -6,7 +6,7 @@
 //   growing (the tail slides tip-ward):      T(s) = T_b e^{mu_c Theta_s} + f_L s
 //   inverting (the spool pulls it base-ward): T(s) = (T_b - f_L s)+ e^{-mu_c Theta_s}
 // The drag term is the plant's own (G2 and 2.6 at s = L, model/base_station/growth_law.h): it leaves out the
-// capstan factor on the drag picked up after a turn, which the exact integral has (at most f_L s (e^{mu_c Theta} - 1)).
+// capstan factor on the drag picked up before a turn, which the exact integral has (at most f_L s (e^{mu_c Theta} - 1)).
 // Held (the fold stuck), static friction can carry any distribution between those two, and nothing in the plant
 // picks one; the tension is taken as the spool's all along.
 // Units: N, m, rad. Pure functions.

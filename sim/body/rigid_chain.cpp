@@ -1,5 +1,6 @@
 #include "sim/body/rigid_chain.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdlib>
@@ -227,13 +228,14 @@ void RigidChain::beforeSolve(btPersistentManifold** manifolds, int count) {
       }
       const btVector3& local = vine == pm->getBody0() ? cp.m_localPointA : cp.m_localPointB;
       on_end[c] = i == tip && local.x() > 0.5 * geometry_.link_length_m;
-      ++(on_end[c] ? n_end : n_side);
+      // The tube is shared among the points that touch; a cached point still apart takes a whole share.
+      if (cp.getDistance() <= 0.0) ++(on_end[c] ? n_end : n_side);
     }
     for (int c = 0; c < pm->getNumContacts(); ++c) {
       if (!compliant[c]) continue;
       btManifoldPoint& cp = pm->getContactPoint(c);
       const double whole = on_end[c] ? k_end : k_side;
-      const double share = 1.0 / (on_end[c] ? n_end : n_side);
+      const double share = 1.0 / std::max(1, on_end[c] ? n_end : n_side);
       cp.m_combinedContactStiffness1 = whole * share;
       cp.m_combinedContactDamping1 = 2.0 * std::sqrt(whole * massOf(i == tip)) * share;
       cp.m_contactPointFlags |= BT_CONTACT_FLAG_CONTACT_STIFFNESS_DAMPING;

@@ -84,7 +84,8 @@ class RigidChain final : public ChainBackend, private ContactModifier {
   // The piece index of a collision object that is a vine piece, -1 for anything else (contact reports).
   static int pieceIndexOf(const btCollisionObject& object);
 
-  // Body gauge pressure [Pa] that sets the pieces' contact stiffness (model::linkContactStiffness); updates every
+  // Body gauge pressure [Pa] that sets the pieces' contact stiffness (model::linkContactStiffness for a side,
+  // model::tipEndContactStiffness for the tip's end); updates every
   // piece and the contact points already in the world when it changes. setGrowthMotor calls it with the pressure
   // implied by its hold force (VineBody passes hold = p pi R^2 / 2).
   void setBodyPressure(double pressure_pa) override;

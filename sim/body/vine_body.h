@@ -40,8 +40,8 @@ struct BodyInputs {
   // shared between the tail and whatever the tip pushes (notes 2.2, 2.7), so the thrust available to push the tip
   // forward is p pi R^2 less the tension where the tail leaves the tip.
   double tail_tension_n = 0.0;
-  model::TailSlide tail_slide = model::TailSlide::kHeld;
-  model::TailFriction tail_friction;
+  model::TailSlide tail_slide = model::TailSlide::kHeld;  // how the tail slides inside the body [-]
+  model::TailFriction tail_friction;  // its capstan coefficient [-] and drag [N/m] (model/tail_tension.h)
 };
 
 // Freezing: a link far from the tip that rests in contact with static geometry is made static and its joints to frozen

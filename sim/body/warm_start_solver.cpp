@@ -413,6 +413,7 @@ btScalar WarmStartSolver::solveSingleIteration(int iteration, btCollisionObject*
   sampledLap(profiler_, Phase::kPgsIterations);  // the previous sweep (or the split-impulse pass)
   solveChainBlock();
   solveTipContacts();
+  projectFrictionCones();  // the tip's normal impulses just moved: keep its friction inside the new cones
   sampledLap(profiler_, Phase::kChainSolve);
   const btScalar residual = btSequentialImpulseConstraintSolver::solveSingleIteration(
       iteration, bodies, num_bodies, manifolds, num_manifolds, constraints, num_constraints, info, debug);

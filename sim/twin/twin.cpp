@@ -63,10 +63,16 @@ void Twin::step(const controller::ControllerInput& readings) {
   inputs.body_pressure_pa = s.p_body_pa;
   inputs.actuator_pressure_pa = s.p_act_pa;
   inputs.tail_tension_n = s.tail_tension_n;
-  // BaseStationState::motion: -1 paying out (the tail slides tip-ward), +1 winding in (inverting), 0 stuck.
-  inputs.tail_slide = s.motion < 0   ? model::TailSlide::kGrowing
-                      : s.motion > 0 ? model::TailSlide::kInverting
-                                     : model::TailSlide::kHeld;
+  // Taut, the spool's motion is the tail's (BaseStationState::motion: -1 paying out, the tail sliding tip-ward;
+  // +1 winding in, inverting; 0 stuck). Slack, the fold grows freely and drags the tail after it (the plant's free
+  // growth law charges that drag, 2 f_L L / A).
+  if (s.taut) {
+    inputs.tail_slide = s.motion < 0   ? model::TailSlide::kGrowing
+                        : s.motion > 0 ? model::TailSlide::kInverting
+                                       : model::TailSlide::kHeld;
+  } else {
+    inputs.tail_slide = s.growth_speed_mps > 0.0 ? model::TailSlide::kGrowing : model::TailSlide::kHeld;
+  }
   inputs.tail_friction = tail_friction_;
   // 4. Bullet.
   body_.step(inputs, h_s_);

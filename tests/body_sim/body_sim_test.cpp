@@ -300,10 +300,10 @@ TEST(BodySim, PressureRatioCurvature) {
 // reports there, and the growing tail's distal half bends more than its proximal half by the model's ratio (within
 // 5 %); a held tail, the spool's tension all along, bends both halves alike.
 struct Halves {
-  double proximal_per_m = 0.0;  // mean joint curvature, Bullet
-  double distal_per_m = 0.0;
-  double proximal_model_per_m = 0.0;  // mean of model::equilibriumCurvature at the joints' tensions
-  double distal_model_per_m = 0.0;
+  double proximal_per_m = 0.0;       // mean joint curvature, Bullet, proximal half [1/m]
+  double distal_per_m = 0.0;          // the same, distal half [1/m]
+  double proximal_model_per_m = 0.0;  // mean of model::equilibriumCurvature at the joints' tensions [1/m]
+  double distal_model_per_m = 0.0;    // the same, distal half [1/m]
 };
 
 Halves curvatureHalves(model::TailSlide slide) {
