@@ -71,6 +71,7 @@ double VineBody::thrustLimit() const {
 void VineBody::updateTailTension(const BodyInputs& in) {
   const int n = chain_.links();
   tail_tension_n_.resize(static_cast<std::size_t>(n + 1));
+  rotation_.resize(static_cast<std::size_t>(n + 1));
   // The body's turning between the base and joint j: the bend angles of the joints before it. The tip's sliding
   // joint (j = n) turns the tail too, but the plant's Theta (Twin::senseBody) sums the link joints only, and the
   // tip's tension is the one the plant balances, so it is left out here as there.
@@ -78,7 +79,8 @@ void VineBody::updateTailTension(const BodyInputs& in) {
   for (int j = 0; j <= n; ++j) {
     tail_tension_n_[static_cast<std::size_t>(j)] =
         model::tailTensionAt(in.tail_friction, in.tail_slide, in.tail_tension_n, turned, j * link_length_m_);
-    if (j < n) turned += curvatureOf(chain_.jointRotation(j), link_length_m_).norm() * link_length_m_;
+    rotation_[static_cast<std::size_t>(j)] = chain_.jointRotation(j);
+    if (j < n) turned += curvatureOf(rotation_[static_cast<std::size_t>(j)], link_length_m_).norm() * link_length_m_;
   }
   tip_tail_tension_n_ =
       model::tailTensionAt(in.tail_friction, in.tail_slide, in.tail_tension_n, turned, growth_.grownLength());
@@ -118,7 +120,7 @@ void VineBody::prepare(const BodyInputs& inputs, double h_s) {
   for (int j = 0; j <= n; ++j) {
     const bool a_frozen = j == 0 || chain_.frozen(j - 1);
     if (a_frozen && chain_.frozen(j)) continue;
-    const Eigen::Vector3d rot = chain_.jointRotation(j);
+    const Eigen::Vector3d& rot = rotation_[static_cast<std::size_t>(j)];
     const Eigen::Vector2d kappa = curvatureOf(rot, link_length_m_);
     const double tension = tailTension(j);
     const Eigen::Vector2d m = actuators_.netMoment(kappa, pa, inputs.body_pressure_pa, tension);

@@ -123,6 +123,7 @@ class VineBody {
   std::int64_t steps_ = 0;
   BodyInputs inputs_;
   std::vector<double> tail_tension_n_;  // per joint: the tail's tension there [N]
+  std::vector<Eigen::Vector3d> rotation_;  // scratch of prepare(): per joint, its rotation vector [rad]
   double tip_tail_tension_n_ = 0.0;       // where the tail leaves the tip [N]
   std::vector<double> tangent_;  // per joint: implicit bending stiffness estimate [N m^2] (times l: per joint)
   std::vector<double> rest_time_s_;
