@@ -31,8 +31,11 @@
 namespace {
 
 // Below libFuzzer's 1 s hang limit: an input that hangs assimp must end as
-// the loader's error, not as a fuzzer timeout.
-constexpr double kTimeLimitS = 0.5;
+// the loader's error, not as a fuzzer timeout. Every such input costs the
+// whole limit, and they set the campaign's rate (31 of 6798 reads in a 60 s
+// run at 0.5 s, a quarter of its time). Of the 148 inputs that run kept,
+// the slowest that finished took 99 ms, a new reader child's start included.
+constexpr double kTimeLimitS = 0.2;
 constexpr std::uint64_t kMemoryLimitBytes = std::uint64_t{1} << 30;
 
 const char* formatOf(std::string_view d) {
