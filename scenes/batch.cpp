@@ -127,6 +127,66 @@ std::string roundTrip(double v) {
   return std::string(buf, r.ptr);
 }
 
+// Checks each value of a grid axis against the base, every problem said where it is written. A problem of the
+// axis's path (an unknown key) is the same for every value, and each probe loads the whole scene again: fuzzing
+// found a 100-value axis with an unknown key that took 1.5 s under the sanitizers and gave one identical error per
+// value. So when the first value and the first one written differently fail alike (the same messages, at the
+// value or at the same place elsewhere), the path is at fault: the problem is said once, at the axis's key, and the other values are not probed.
+void probeGridAxis(const RunSpec& base, const std::string& path, const SourceMark& key_mark,
+                   const std::vector<const Node*>& values, const std::vector<std::string>& metrics,
+                   Diagnostics& diags) {
+  const auto probe = [&](const Node& v) {
+    RunSpec run = base;
+    run.overrides.push_back(Override{path, v.text, v.mark, v.mark});
+    Diagnostics found;
+    checkRun(run, found, v.mark, metrics);
+    return found.take();
+  };
+  const auto at = [](const Diagnostic& d, const SourceMark& m) {
+    return d.file == m.file && d.line == m.line && d.col == m.col;
+  };
+  // A value's problems with the value's own place left out, so that two values' problems compare.
+  const auto alike = [&](const std::vector<Diagnostic>& a, const Node& va, const std::vector<Diagnostic>& b,
+                         const Node& vb) {
+    if (a.empty() || a.size() != b.size()) return false;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      const bool a_here = at(a[i], va.mark);
+      if (a[i].message != b[i].message || a_here != at(b[i], vb.mark)) return false;
+      if (!a_here && formatDiagnostic(a[i]) != formatDiagnostic(b[i])) return false;
+    }
+    return true;
+  };
+  // The first value is compared with the first one written differently (the same text fails the same way).
+  const auto same_text = [](const Node& a, const Node& b) { return a.text == b.text && a.quoted == b.quoted; };
+  std::vector<Diagnostic> first;
+  std::vector<Diagnostic> held;  // the problems of the first value and of those written as it, until compared
+  bool comparing = true;
+  for (std::size_t k = 0; k < values.size(); ++k) {
+    std::vector<Diagnostic> found = probe(*values[k]);
+    if (comparing) {
+      if (k == 0) first = found;
+      if (k == 0 || same_text(*values[k], *values[0])) {
+        held.insert(held.end(), found.begin(), found.end());
+        continue;
+      }
+      comparing = false;
+      if (alike(first, *values[0], found, *values[k])) {
+        for (const Diagnostic& d : first) {
+          if (at(d, values[0]->mark)) {
+            diags.error(key_mark, d.message + " (for every value of the axis)");
+          } else {
+            diags.append({d});
+          }
+        }
+        return;
+      }
+      diags.append(held);
+    }
+    diags.append(found);
+  }
+  if (comparing) diags.append(held);
+}
+
 // A range end written as an integer (no '.', 'e' or 'n' as in nan/inf)
 // makes the axis integer-valued.
 bool looksInteger(const std::string& text) {
@@ -345,7 +405,12 @@ LoadResult<SweepFile> loadSweepText(const std::string& path, const std::string& 
   if (grid != nullptr) {
     // Axes: PATH: [values]. Each value is checked on its own against the
     // base (sum of axis lengths loads, not their product).
-    std::vector<std::pair<std::string, std::vector<const Node*>>> axes;
+    struct GridAxis {
+      std::string path;
+      SourceMark key_mark;
+      std::vector<const Node*> values;
+    };
+    std::vector<GridAxis> axes;
     if (!grid->isMap() || grid->entries.empty()) diags.error(grid->mark, "sweep: 'grid' must map PATH to a list of values");
     for (const MapEntry& e : grid->entries) {
       if (!e.value.isSequence() || e.value.items.empty()) {
@@ -357,34 +422,28 @@ LoadResult<SweepFile> loadSweepText(const std::string& path, const std::string& 
         if (!v.isScalar()) diags.error(v.mark, "sweep grid: values of '" + e.key + "' must be scalars");
         values.push_back(&v);
       }
-      axes.emplace_back(e.key, values);
+      axes.push_back(GridAxis{e.key, e.key_mark, values});
     }
     double product = 1.0;
-    for (const auto& axis : axes) product *= static_cast<double>(axis.second.size());
+    for (const GridAxis& axis : axes) product *= static_cast<double>(axis.values.size());
     if (product > kMaxSweepRuns) {
       diags.error(grid->mark, "sweep grid: its axes make " + num(product) + " runs, more than the limit of " +
                                   num(kMaxSweepRuns));
     }
     if (diags.empty()) {
-      for (const auto& [axis_path, values] : axes) {
-        for (const Node* v : values) {
-          RunSpec probe = base;
-          probe.overrides.push_back(Override{axis_path, v->text, v->mark, v->mark});
-          checkRun(probe, diags, v->mark, out.metrics);
-        }
-      }
+      for (const GridAxis& axis : axes) probeGridAxis(base, axis.path, axis.key_mark, axis.values, out.metrics, diags);
     }
     if (diags.empty()) {
       std::vector<std::size_t> index(axes.size(), 0);
       for (std::size_t n = 0;; ++n) {
         SweepRun run{out.name + "/" + std::to_string(n), base};
         for (std::size_t a = 0; a < axes.size(); ++a) {
-          const Node* v = axes[a].second[index[a]];
-          run.run.overrides.push_back(Override{axes[a].first, v->text, v->mark, v->mark});
+          const Node* v = axes[a].values[index[a]];
+          run.run.overrides.push_back(Override{axes[a].path, v->text, v->mark, v->mark});
         }
         out.runs.push_back(std::move(run));
         std::size_t a = axes.size();
-        while (a > 0 && ++index[a - 1] == axes[a - 1].second.size()) index[--a] = 0;
+        while (a > 0 && ++index[a - 1] == axes[a - 1].values.size()) index[--a] = 0;
         if (a == 0) break;
       }
     }

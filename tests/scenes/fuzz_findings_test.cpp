@@ -138,24 +138,51 @@ TEST(FuzzFindings, CaseWithAMissingTeleopNamesTheTeleop) {
 
 // A mutated sweep whose base misspells a scene key and whose grid axes are
 // unknown paths: each of the six probes (base + one value) met the base's
-// misspelling, and it was reported six times; it is told once, each value's
-// own problem at its value. (Its 110 ms under ASan once ran past libFuzzer's
-// 1 s on the shared machine: not a hang.)
+// misspelling, and it was reported six times; it is told once. Each axis's
+// unknown path is told once too, at the axis's key: its first two values
+// fail alike. (Its 110 ms under ASan once ran past libFuzzer's 1 s on the
+// shared machine: not a hang.)
 TEST(FuzzFindings, SweepBaseProblemIsToldOnce) {
   const LoadResult<std::string> text =
       readTextFile(sourcePath("tests/fuzz/corpus/sweep/misspelt_base_key_met_by_every_probe.yaml"));
   ASSERT_TRUE(text.ok());
   const std::string as = sourcePath("tests/batch/fuzz_input.yaml");
   const LoadResult<SweepFile> r = loadSweepText(as, *text.value);
-  const std::string axis = ": error: scene: unknown key 'r]oepobvr_ralps'";
-  const std::string teleop = ": error: teleop script: unknown key 'eed'";
   const std::vector<std::string> expected{
       as + ":6:15: error: scene: unknown key 'duAation_s' (did you mean 'duration_s'?)",
-      as + ":8:21" + axis, as + ":8:23" + axis, as + ":9:16" + teleop, as + ":9:18" + teleop, as + ":9:21" + teleop,
-      as + ":9:37" + teleop};
+      as + ":8:3: error: scene: unknown key 'r]oepobvr_ralps' (for every value of the axis)",
+      as + ":9:3: error: teleop script: unknown key 'eed' (for every value of the axis)"};
   std::vector<std::string> got;
   for (const Diagnostic& d : r.diagnostics) got.push_back(formatDiagnostic(d));
   EXPECT_EQ(got, expected);
+}
+
+// A mutated sweep over the RoboSoft course whose one grid axis is an unknown
+// 80-character path with 100 values: each value's probe loaded the course
+// again (1.4-1.7 s under ASan + UBSan, past the fuzzing's 1 s limit) to tell
+// the same unknown key 100 times. It is told once, at the key, after two
+// probes; an axis whose values fail each in its own way still has each told
+// at its value.
+TEST(FuzzFindings, SweepAxisWithAnUnknownPathIsToldOnceAtItsKey) {
+  const LoadResult<std::string> text =
+      readTextFile(sourcePath("tests/fuzz/corpus/sweep/unknown_grid_key_with_a_hundred_values.yaml"));
+  ASSERT_TRUE(text.ok());
+  const std::string as = sourcePath("tests/batch/fuzz_input.yaml");
+  const LoadResult<SweepFile> r = loadSweepText(as, *text.value);
+  ASSERT_EQ(r.diagnostics.size(), 1u) << test::formatAll(r.diagnostics);
+  EXPECT_EQ(formatDiagnostic(r.diagnostics[0]),
+            as + ":7:3: error: scene: unknown key "
+                 "'grown_length_m_slack_max_m_max_growth_speed_mps_tip_x_m_tip_y_m_goal_time_s_wall' (for every "
+                 "value of the axis)");
+
+  const std::string scene = sourcePath("scenes/robosoft2018.yaml");
+  const std::string values = "kind: sweep\nname: b\nbase: {scene: " + scene + "}\ngrid:\n  duration_s: [-5, -5, -6, 3]\n";
+  const LoadResult<SweepFile> v = loadSweepText(as, values);
+  const std::string err = ": error: scene: 'duration_s' must be > 0 s, got ";
+  const std::vector<std::string> each{as + ":5:16" + err + "-5", as + ":5:20" + err + "-5", as + ":5:24" + err + "-6"};
+  std::vector<std::string> got;
+  for (const Diagnostic& d : v.diagnostics) got.push_back(formatDiagnostic(d));
+  EXPECT_EQ(got, each);
 }
 
 // Each file a run cannot open is named as what it is.

@@ -1,0 +1,8 @@
+kind: sweep
+name: tiny
+base:
+  scene: ../../scenes/robosoft2018.yaml
+  overrides: {duration_s: 1.0}
+grid:
+  grown_length_m_slack_max_m_max_growth_speed_mps_tip_x_m_tip_y_m_goal_time_s_wall: [max_growth_speed_mps, slack_max_m, tip_y_m, slack_max_m, real_time_factor, real_time_factor, real_time_factor, wall_time_s, tip_x_m, slack_max_m, real_time_factor, grown_length_m, wall_time_s, wall_time_s, grown_length_m, real_time_factor, tip_y_m, tip_x_m, slack_max_m, goal_time_s, grown_length_m, grown_length_m, grown_length_m, grown_length_m, wall_time_s, tip_x_m, wall_time_s, grown_length_m, tip_x_m, real_time_factor, real_time_factor, tip_x_m, goal_time_s, tip_x_m, tip_x_m, real_time_factor, tip_y_m, grown_length_m, wall_time_s, slack_max_m, max_growth_speed_mps, tip_y_m, slack_max_m, goal_time_s, wall_time_s, tip_x_m, tip_y_m, tip_y_m, real_time_factor, wall_time_s, grown_length_m, real_time_factor, tip_x_m, wall_time_s, wall_time_s, max_growth_speed_mps, goal_time_s, goal_time_s, slack_max_m, real_time_factor, slack_max_m, max_growth_speed_mps, wall_time_s, goal_time_s, real_time_factor, grown_length_m, real_time_factor, grown_length_m, tip_y_m, wall_time_s, max_growth_speed_mps, max_growth_speed_mps, tip_x_m, grown_length_m, tip_x_m, tip_x_m, wall_time_s, goal_time_s, goal_time_s, real_time_factor, tip_y_m, grown_length_m, wall_time_s, max_growth_speed_mps, tip_x_m, wall_time_s, grown_length_m, real_time_factor, goal_time_s, tip_x_m, wall_time_s, real_time_factor, goal_time_s, wall_time_s, goal_time_s, grown_length_m, goal_time_s, real_time_factor, grown_length_m, tip_x_m]
+metrics: [grown_length_m, slack_max_m]
