@@ -23,6 +23,7 @@
 #include "model/base_station/station_params.h"
 #include "sim/base_station/base_station.h"
 #include "sim/body/vine_sim.h"
+#include "sim/twin/twin.h"
 
 namespace {
 
@@ -167,17 +168,13 @@ void BM_CoupledStep(benchmark::State& state) {
   c.base_position_m = Eigen::Vector3d(0, 0, c.robot.body_radius_m);
   vine::sim::VineSim sim(c);
   sim.addGroundPlane(0.0, vine::sim::SurfaceProperties{0.5});
+  const vine::model::TailFriction friction{bs::competitionStation().growth.capstan_mu,
+                                           bs::competitionStation().growth.tail_drag_npm};
   auto coupled = [&](double& station_s, double& body_s) {
     const double t0 = threadCpuSeconds();
     loop.step(Phase::kSteering, {});
     const double t1 = threadCpuSeconds();
-    const auto& s = loop.station().state();
-    vine::sim::BodyInputs in;
-    in.growth_speed_mps = std::max(0.0, s.growth_speed_mps);
-    in.body_pressure_pa = s.p_body_pa;
-    in.actuator_pressure_pa = s.p_act_pa;
-    in.tail_tension_n = s.tail_tension_n;
-    sim.step(in, kH);
+    sim.step(vine::sim::bodyInputsFrom(loop.station().state(), friction), kH);
     const double t2 = threadCpuSeconds();
     station_s += t1 - t0;
     body_s += t2 - t1;

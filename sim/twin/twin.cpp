@@ -8,6 +8,26 @@
 #include "sim/twin/fnv_hash.h"
 
 namespace vine::sim {
+
+BodyInputs bodyInputsFrom(const BaseStationState& s, const model::TailFriction& friction) {
+  BodyInputs inputs;
+  inputs.growth_speed_mps = s.growth_speed_mps;
+  inputs.body_pressure_pa = s.p_body_pa;
+  inputs.actuator_pressure_pa = s.p_act_pa;
+  inputs.tail_tension_n = s.tail_tension_n;
+  // Taut, the spool's motion is the tail's (BaseStationState::motion: -1 paying out, the tail sliding tip-ward;
+  // +1 winding in, inverting; 0 stuck). Slack, the fold grows freely and drags the tail after it (the plant's free
+  // growth law charges that drag, 2 f_L L / A).
+  if (s.taut) {
+    inputs.tail_slide = s.motion < 0   ? model::TailSlide::kGrowing
+                        : s.motion > 0 ? model::TailSlide::kInverting
+                                       : model::TailSlide::kHeld;
+  } else {
+    inputs.tail_slide = s.growth_speed_mps > 0.0 ? model::TailSlide::kGrowing : model::TailSlide::kHeld;
+  }
+  inputs.tail_friction = friction;
+  return inputs;
+}
 namespace {
 
 BaseStationInit initialStation(const TwinConfig& c) {
@@ -57,23 +77,7 @@ void Twin::step(const controller::ControllerInput& readings) {
   const double t_next = static_cast<double>(steps_ + 1) * h_s_;
   timePhase(profiler_, Phase::kBaseStation, [&] { station_.advance(t_next, feedback_); });
   // 3. Growth and actuator loads.
-  const BaseStationState& s = station_.state();
-  BodyInputs inputs;
-  inputs.growth_speed_mps = s.growth_speed_mps;
-  inputs.body_pressure_pa = s.p_body_pa;
-  inputs.actuator_pressure_pa = s.p_act_pa;
-  inputs.tail_tension_n = s.tail_tension_n;
-  // Taut, the spool's motion is the tail's (BaseStationState::motion: -1 paying out, the tail sliding tip-ward;
-  // +1 winding in, inverting; 0 stuck). Slack, the fold grows freely and drags the tail after it (the plant's free
-  // growth law charges that drag, 2 f_L L / A).
-  if (s.taut) {
-    inputs.tail_slide = s.motion < 0   ? model::TailSlide::kGrowing
-                        : s.motion > 0 ? model::TailSlide::kInverting
-                                       : model::TailSlide::kHeld;
-  } else {
-    inputs.tail_slide = s.growth_speed_mps > 0.0 ? model::TailSlide::kGrowing : model::TailSlide::kHeld;
-  }
-  inputs.tail_friction = tail_friction_;
+  const BodyInputs inputs = bodyInputsFrom(station_.state(), tail_friction_);
   // 4. Bullet.
   body_.step(inputs, h_s_);
   // 5. Sensors.

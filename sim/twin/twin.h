@@ -15,9 +15,9 @@
 //
 // Ownership: the twin owns its controller, base station and body. Units SI.
 // Invariants: controller period = an integer number of physics steps
-// (checked at construction); growth is positive, so the body is fed the
-// plant's growth speed clamped at 0 (the body does not model retraction yet:
-// the plant's buckling check decides whether retraction inverts or kinks).
+// (checked at construction); the body is fed the plant's signed growth speed
+// (negative: it inverts at its tip), and the plant's buckling check decides
+// whether retraction inverts or kinks.
 #pragma once
 
 #include <cstdint>
@@ -41,6 +41,10 @@ struct TwinConfig {
   double physics_step_s = 1e-3;                      // h [s]
   double tank_initial_pa = 4.1e5;                    // tank gauge pressure at t = 0 [Pa]
 };
+
+// What the body is handed from the plant's state (step 3): growth speed, pressures, the spool's tail tension, how
+// the tail slides, and the station's tail friction.
+BodyInputs bodyInputsFrom(const BaseStationState& s, const model::TailFriction& friction);
 
 class Twin {
  public:
