@@ -13,7 +13,7 @@
 # timeout's input is run again (three times, 10 s limit), and when it then
 # finishes within 1 s it is not a hang; it moves to artifacts/NAME/load/,
 # is reported with its times, and the harness goes on with the executions
-# left (at most 5 times). The summary of every harness (executions, their
+# left (at most FUZZ_RESUMES times, default 5). The summary of every harness (executions, their
 # rate, the slowest, new corpus inputs, artifacts, and what the harness
 # reports itself) is printed and kept in build-fuzz/report.txt.
 # FUZZ_SECONDS=S bounds each harness to S seconds of wall time
@@ -28,7 +28,7 @@ shift || true
 harnesses=("$@")
 [ ${#harnesses[@]} -gt 0 ] || harnesses=(scene robot teleop log measured cases sweep set mesh)
 limit_ms=1000
-max_resumes=5
+max_resumes=${FUZZ_RESUMES:-5}
 seconds_cap=${FUZZ_SECONDS:-0}
 
 bash scripts/install-deps.sh --fuzz
