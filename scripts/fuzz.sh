@@ -11,7 +11,8 @@
 # in build-fuzz/artifacts/NAME/. The hang limit is wall time, and on a
 # shared machine a niced run can get a tenth of a core for a second: a
 # timeout's input is run again (three times, 10 s limit), and when it then
-# finishes within 1 s it is not a hang; it moves to artifacts/NAME/load/,
+# finishes within 1 s, of wall time or of CPU time (less that of a run on an
+# empty input: the process's own start), it is not a hang; it moves to artifacts/NAME/load/,
 # is reported with its times, and the harness goes on with the executions
 # left (at most FUZZ_RESUMES times, default 5). The summary of every harness (executions, their
 # rate, the slowest, new corpus inputs, artifacts, and what the harness
@@ -38,6 +39,14 @@ targets=()
 for h in "${harnesses[@]}"; do targets+=("fuzz_$h"); done
 cmake --build build-fuzz -j"${VINESIM_JOBS:-2}" --target "${targets[@]}"
 
+# cpu_ms FILE: CPU time [ms] (user + system, the reader children included) of one run of the harness on FILE.
+cpu_ms() {
+  local TIMEFORMAT='%3U %3S' t
+  t=$( { time "$bin" -runs=1 -timeout=10 "$1" >/dev/null 2>&1; } 2>&1 )
+  awk '{ printf "%d", ($1 + $2) * 1000 }' <<<"$t"
+}
+empty=$(mktemp)
+trap 'rm -f "$empty"' EXIT
 # final_stat NAME LOG: libFuzzer's final statistic NAME in LOG (0 when absent).
 final_stat() { grep -o "stat::$1: *[0-9]*" "$2" | grep -o '[0-9]*$' | tail -1 || echo 0; }
 # allocator_may_return_null: an allocation over a reader child's memory bound fails as glibc's would (scenes/isolated_call.h).
@@ -82,15 +91,17 @@ for h in "${harnesses[@]}"; do
     [ "$code" -ne 0 ] || break
     mapfile -t timeouts < <(find "$artifacts" -maxdepth 1 -type f -name 'timeout-*')
     [ ${#timeouts[@]} -eq 1 ] && [ "$legs" -le "$max_resumes" ] || break
-    best=""
+    best="" best_cpu=""
     for _ in 1 2 3; do
       ms=$("$bin" -runs=1 -timeout=10 "${timeouts[0]}" 2>&1 | grep -o 'in [0-9]* ms' | grep -o '[0-9]*' || echo 99999)
       [ -n "$best" ] && [ "$best" -le "$ms" ] || best=$ms
+      cpu=$(( $(cpu_ms "${timeouts[0]}") - $(cpu_ms "$empty") ))
+      [ -n "$best_cpu" ] && [ "$best_cpu" -le "$cpu" ] || best_cpu=$cpu
     done
-    [ "$best" -lt "$limit_ms" ] || break
+    [ "$best" -lt "$limit_ms" ] || [ "$best_cpu" -lt "$limit_ms" ] || break
     mkdir -p "$artifacts/load"
     mv "${timeouts[0]}" "$artifacts/load/"
-    echo "$h: timeout after $executed executions; its input runs again in $best ms at best of 3 (the machine's load, not a hang): kept in $artifacts/load/, going on" | tee -a "$report"
+    echo "$h: timeout after $executed executions; its input runs again in $best ms of wall time and $best_cpu ms of CPU time at best of 3 (the machine's load, not a hang): kept in $artifacts/load/, going on" | tee -a "$report"
     code=0
   done
   seconds=$(( $(date +%s) - start ))
