@@ -43,6 +43,8 @@ std::uint64_t stateHash(const BodyState& state) {
     h.add(p.kinematics);
     h.add(static_cast<unsigned char>(p.frozen ? 1 : 0));
     h.add(p.rest_time_s);
+    h.add(p.rest_anchor.position_m);
+    h.add(p.rest_anchor.orientation_xyzw);
     h.add(p.joint_force_n);
     h.add(p.joint_torque_nm);
     h.add(p.hold_force_n);

@@ -16,11 +16,18 @@ struct BodyKinematics {
   std::array<double, 3> angular_velocity_radps{};
 };
 
+// Where an active piece was when its rest window began (FreezeSettings, sim/body/vine_body.h).
+struct RestAnchor {
+  std::array<double, 3> position_m{};          // centre of mass, world
+  std::array<double, 4> orientation_xyzw{0, 0, 0, 1};
+};
+
 struct PieceState {
   BodyKinematics kinematics;
   bool frozen = false;
   double rest_time_s = 0.0;                    // active: time at rest in contact (freezing criterion); frozen:
                                                // time its loads have exceeded its hold (waking criterion)
+  RestAnchor rest_anchor;                      // active, rest_time_s > 0: its pose when that time began
   // What held it when it froze (frozen pieces have no contacts with static geometry): sum of mu x normal force
   // over its static contacts [N], and their mean normal (unit, world, pointing at the piece).
   double hold_force_n = 0.0;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 
@@ -10,6 +11,9 @@ namespace vine::sim {
 namespace {
 
 Eigen::Vector3d vec(const std::array<double, 3>& a) { return Eigen::Vector3d(a[0], a[1], a[2]); }
+Eigen::Quaterniond quat(const std::array<double, 4>& xyzw) {
+  return Eigen::Quaterniond(xyzw[3], xyzw[0], xyzw[1], xyzw[2]);
+}
 
 // Curvature toward-vector [1/m] of a joint from its rotation vector: a rotation about +z turns the axis toward +y,
 // one about +y turns it toward -z (right-hand rule), and theta = kappa l.
@@ -164,10 +168,19 @@ void VineBody::finish(double h_s) {
   for (int k = 0; k < g.links_removed; ++k) chain_.removeLinkAtTip();
   const std::size_t pieces = static_cast<std::size_t>(chain_.links() + 1);
   rest_time_s_.resize(pieces, 0.0);
+  rest_anchor_.resize(pieces, RestAnchor{});
   hold_force_n_.resize(pieces, 0.0);
   hold_normal_.resize(pieces, Eigen::Vector3d::Zero());
   if (freeze_.enabled) updateFreezing(h_s);
   ++steps_;
+}
+
+double VineBody::steeredReach(int piece, double hold_n) const {
+  const Eigen::Vector3d m = netJointMoment(piece, chain_.jointRotation(piece), inputs_);
+  const double moment = std::hypot(m.y(), m.z());
+  const double friction_npm = hold_n / link_length_m_;
+  if (friction_npm <= 0.0) return std::numeric_limits<double>::infinity();
+  return std::max(freeze_.min_distance_from_tip_m, 2.0 * std::sqrt(moment / friction_npm));
 }
 
 bool VineBody::loadsExceedHold(int i, const Hold& hold, const Eigen::Vector3d& normal) const {
@@ -175,22 +188,25 @@ bool VineBody::loadsExceedHold(int i, const Hold& hold, const Eigen::Vector3d& n
   const auto frozenPiece = [&](int piece) { return piece < 0 || chain_.frozen(piece); };  // -1: the fixed base
   const BodyKinematics k = chain_.kinematics(i);
   const Eigen::Vector3d centre = vec(k.position_m);
-  const Eigen::Quaterniond q(k.orientation_xyzw[3], k.orientation_xyzw[0], k.orientation_xyzw[1],
-                             k.orientation_xyzw[2]);
+  const Eigen::Quaterniond q = quat(k.orientation_xyzw);
   const Eigen::Vector3d half = 0.5 * link_length_m_ * (q * Eigen::Vector3d::UnitX());
   Eigen::Vector3d force = Eigen::Vector3d::Zero();
   Eigen::Vector3d moment = Eigen::Vector3d::Zero();
   bool boundary = false;
   // Joint i (piece i is its B, at its proximal end) and joint i + 1 (piece i is its A, at its distal end). The law's
   // torque acts +on B and -on A; a joint's carried load (JointLoad) is on A, its reaction on B. A joint between two
-  // static pieces is inside the frozen stretch: its law is internal to the stretch and cancels.
+  // static pieces is inside the frozen stretch: it has no constraint load, but its law still acts on the piece.
   for (int j : {i, i + 1}) {
     if (j > n) continue;
     const bool piece_is_b = j == i;
     const double sign = piece_is_b ? 1.0 : -1.0;
+    // Both joints' laws load the piece. A joint inside the stretch is held rigid, and its law is the moment the bent
+    // body carries through it, so a stretch frozen in a uniform bend passes its neighbour's moment on unbalanced
+    // (without it, every boundary of a bent stretch read its neighbour's whole moment as a load: measured, 1e-4 to
+    // 5e-3 N m in the course at 85 s). Its constraint rows are gone, so only the law.
+    moment += sign * chain_.jointBasis(j) * netJointMoment(j, chain_.jointRotation(j), inputs_);
     if (frozenPiece(j - 1) && frozenPiece(j)) continue;
     boundary = true;
-    moment += sign * chain_.jointBasis(j) * netJointMoment(j, chain_.jointRotation(j), inputs_);
     const JointLoad load = chain_.jointLoad(j);
     const Eigen::Vector3d f = -sign * load.force_n;
     force += f;
@@ -204,7 +220,7 @@ bool VineBody::loadsExceedHold(int i, const Hold& hold, const Eigen::Vector3d& n
   const double axial = std::abs(tangential.dot(axis));
   const double lateral = (tangential - tangential.dot(axis) * axis).norm();
   return axial > hold.axial_n || lateral > hold.lateral_n ||
-         std::abs(moment.dot(normal)) > 0.25 * hold.lateral_n * link_length_m_;
+         std::abs(moment.dot(normal)) > 0.25 * hold.lateral_n * hold.length_m;
 }
 
 void VineBody::updateFreezing(double h_s) {
@@ -216,14 +232,20 @@ void VineBody::updateFreezing(double h_s) {
   // (its neighbour woke) starts its rows cold, and its first solve is a transient, not a load (waking on it woke
   // the next piece, and so on down the whole stretch: measured).
   // Axially the tube is stiff (its wall is in tension), so an axial load at a frozen stretch's boundary is shared by
-  // the friction of the whole stretch (mu N summed over its contiguous frozen pieces); laterally it bends, so a
-  // lateral load and a moment are held near the boundary, by the boundary piece's own friction. Per piece in every
-  // direction would not do: the axial joint loads of a rigid chain lying on a frictional floor are statically
-  // indeterminate, and the solver's split between the joint rows and each link's friction says nothing about what
-  // the body can carry (measured: a straight 3 m body at rest, unactuated, had the net joint force on its lying
-  // links at 1.0-1.2 x mu N, and 5 of its 60 freezable links stayed frozen; with the stretch's hold axially, 60).
-  std::vector<double>& stretch_hold = stretch_hold_n_;
-  stretch_hold.assign(static_cast<std::size_t>(n) + 1, 0.0);
+  // the friction of the whole stretch (mu N summed over its contiguous frozen pieces); laterally it bends, so a load
+  // across it and a moment are held near the boundary, by the friction of the stretch's pieces within hold_window_m
+  // of it and its couple mu N L / 4 over the length L they span. Per piece in every direction would not do: the
+  // loads of a rigid chain lying on a frictional floor are statically indeterminate, and the solver's split between
+  // the joint rows and each link's friction says nothing about what the body can carry (measured: a straight 3 m
+  // body at rest, unactuated, had the net axial joint force on its lying links at 1.0-1.2 x mu N, and 5 of its 60
+  // freezable links stayed frozen; with the stretch's hold axially, 60). Judged across by the boundary piece's own
+  // friction (0.004 N, couple 3e-5 N m), the course's stretches woke as they formed (1-12 % of the still pieces 1-3 m
+  // from the base frozen at 85-90 s; with the window, 98-100 %). The whole stretch's friction across the body held
+  // stretches frozen while the operator steered (BodySim.FreezingKeepsTipTrajectory's tip 1.42 % of its travel off
+  // the unfrozen path; with the window, 0.16 %).
+  const int reach = std::max(1, static_cast<int>(std::lround(freeze_.hold_window_m / link_length_m_)));
+  std::vector<Hold>& holds = holds_;
+  holds.assign(static_cast<std::size_t>(n) + 1, Hold{});
   for (int a = 0; a < n;) {
     if (!chain_.frozen(a)) {
       ++a;
@@ -232,7 +254,14 @@ void VineBody::updateFreezing(double h_s) {
     int b = a;
     double hold = 0.0;
     while (b < n && chain_.frozen(b)) hold += hold_force_n_[static_cast<std::size_t>(b++)];
-    for (int k = a; k < b; ++k) stretch_hold[static_cast<std::size_t>(k)] = hold;
+    for (int k = a; k < b; ++k) {
+      Hold& h = holds[static_cast<std::size_t>(k)];
+      h.axial_n = hold;
+      const int from = std::max(a, k - reach + 1);
+      const int to = std::min(b, k + reach);
+      for (int q = from; q < to; ++q) h.lateral_n += hold_force_n_[static_cast<std::size_t>(q)];
+      h.length_m = (to - from) * link_length_m_;
+    }
     a = b;
   }
   std::vector<int> wake;
@@ -240,10 +269,10 @@ void VineBody::updateFreezing(double h_s) {
     if (!chain_.frozen(i)) continue;
     double& overloaded = rest_time_s_[static_cast<std::size_t>(i)];
     const std::size_t p = static_cast<std::size_t>(i);
-    const bool over = loadsExceedHold(i, Hold{stretch_hold[p], hold_force_n_[p]}, hold_normal_[p]);
+    const bool over = loadsExceedHold(i, holds[p], hold_normal_[p]);
     overloaded = over ? overloaded + h_s : 0.0;
     // Retraction brings the tip back toward frozen links: the tip's steerable reach is never frozen.
-    const bool near_tip = growth_.grownLength() - (i + 1) * link_length_m_ < freeze_.min_distance_from_tip_m;
+    const bool near_tip = growth_.grownLength() - (i + 1) * link_length_m_ < steeredReach(i, hold_force_n_[p]);
     bool w = near_tip || contacts_[static_cast<std::size_t>(i)].dynamic_contact ||
              overloaded >= freeze_.overload_time_s;
     for (int nb : {i - 1, i + 1}) {
@@ -256,19 +285,68 @@ void VineBody::updateFreezing(double h_s) {
     rest_time_s_[static_cast<std::size_t>(i)] = 0.0;
   }
   const double length = growth_.grownLength();
+  // The mean of mu N over the window around each piece, and the window's mean normal weighted by it (running sums;
+  // frozen pieces count what held them).
+  const int half = static_cast<int>(std::lround(0.5 * freeze_.hold_window_m / link_length_m_));
+  std::vector<double>& local_hold = local_hold_n_;
+  std::vector<Eigen::Vector3d>& local_normal = local_normal_;
+  local_hold.assign(static_cast<std::size_t>(n), 0.0);
+  local_normal.assign(static_cast<std::size_t>(n), Eigen::Vector3d::Zero());
+  const auto hold_of = [&](int k) {
+    const std::size_t q = static_cast<std::size_t>(k);
+    return chain_.frozen(k) ? hold_force_n_[q] : contacts_[q].hold_force_n;
+  };
+  const auto normal_of = [&](int k) {
+    const std::size_t q = static_cast<std::size_t>(k);
+    return Eigen::Vector3d(hold_of(k) * (chain_.frozen(k) ? hold_normal_[q] : contacts_[q].normal));
+  };
+  double window = 0.0;
+  Eigen::Vector3d window_normal = Eigen::Vector3d::Zero();
+  for (int k = 0; k < std::min(n, half); ++k) {
+    window += hold_of(k);
+    window_normal += normal_of(k);
+  }
+  for (int i = 0; i < n; ++i) {
+    if (i + half < n) {
+      window += hold_of(i + half);
+      window_normal += normal_of(i + half);
+    }
+    if (i - half - 1 >= 0) {
+      window -= hold_of(i - half - 1);
+      window_normal -= normal_of(i - half - 1);
+    }
+    const int count = std::min(n - 1, i + half) - std::max(0, i - half) + 1;
+    const std::size_t p = static_cast<std::size_t>(i);
+    local_hold[p] = std::max(0.0, window / count);
+    if (window_normal.norm() > 1e-12) local_normal[p] = window_normal.normalized();
+  }
   for (int i = 0; i < n; ++i) {
     if (chain_.frozen(i)) continue;
     const std::size_t p = static_cast<std::size_t>(i);
     double& rest = rest_time_s_[p];
     const BodyKinematics k = chain_.kinematics(i);
-    const bool far = length - (i + 1) * link_length_m_ >= freeze_.min_distance_from_tip_m;
-    const bool still = vec(k.linear_velocity_mps).norm() < freeze_.rest_speed_mps &&
-                       vec(k.angular_velocity_radps).norm() < freeze_.rest_angular_speed_radps;
+    const bool far = length - (i + 1) * link_length_m_ >= steeredReach(i, local_hold[p]);
+    const bool calm = vec(k.linear_velocity_mps).norm() < freeze_.rest_peak_speed_mps &&
+                      vec(k.angular_velocity_radps).norm() < freeze_.rest_peak_angular_speed_radps;
     const PieceContact& c = contacts_[p];
-    rest = (far && still && c.static_contact && c.hold_force_n > 0.0) ? rest + h_s : 0.0;
+    if (!(far && calm && c.static_contact && local_hold[p] > 0.0 && local_normal[p].norm() > 0.0)) {
+      rest = 0.0;
+      continue;
+    }
+    RestAnchor& anchor = rest_anchor_[p];
+    if (rest > 0.0) {
+      const double moved = (vec(k.position_m) - vec(anchor.position_m)).norm();
+      const double turned = quat(k.orientation_xyzw).angularDistance(quat(anchor.orientation_xyzw));
+      if (moved > freeze_.rest_speed_mps * freeze_.rest_time_s ||
+          turned > freeze_.rest_angular_speed_radps * freeze_.rest_time_s) {
+        rest = 0.0;  // it moved: a new window from here
+      }
+    }
+    if (rest == 0.0) anchor = RestAnchor{k.position_m, k.orientation_xyzw};
+    rest += h_s;
     if (rest >= freeze_.rest_time_s) {
-      hold_force_n_[p] = c.hold_force_n;
-      hold_normal_[p] = c.normal;
+      hold_force_n_[p] = local_hold[p];
+      hold_normal_[p] = local_normal[p];
       rest = 0.0;  // from now on the overload timer
       chain_.setFrozen(i, true);
     }
@@ -293,6 +371,7 @@ BodyState VineBody::capture() const {
     p.frozen = chain_.frozen(i);
     const std::size_t k = static_cast<std::size_t>(i);
     p.rest_time_s = k < rest_time_s_.size() ? rest_time_s_[k] : 0.0;
+    p.rest_anchor = k < rest_anchor_.size() ? rest_anchor_[k] : RestAnchor{};
     p.hold_force_n = k < hold_force_n_.size() ? hold_force_n_[k] : 0.0;
     const Eigen::Vector3d nrm = k < hold_normal_.size() ? hold_normal_[k] : Eigen::Vector3d::Zero();
     p.hold_normal = {nrm.x(), nrm.y(), nrm.z()};
@@ -310,10 +389,12 @@ void VineBody::restore(const BodyState& s) {
   if (growth_.links() != s.links) throw std::invalid_argument("BodyState: inconsistent growth bookkeeping");
   steps_ = s.steps;
   rest_time_s_.clear();
+  rest_anchor_.clear();
   hold_force_n_.clear();
   hold_normal_.clear();
   for (const PieceState& p : s.pieces) {
     rest_time_s_.push_back(p.rest_time_s);
+    rest_anchor_.push_back(p.rest_anchor);
     hold_force_n_.push_back(p.hold_force_n);
     hold_normal_.push_back(vec(p.hold_normal));
   }

@@ -49,18 +49,34 @@ struct BodyInputs {
 // still is friction, so a frozen stretch wakes when the loads reaching it could not be held by what held it when it
 // froze: at a frozen piece next to an active one, the force its active neighbour's joint puts on it (tangential to
 // its contact normal) above mu N - along the body the stretch's mu N summed over its contiguous frozen pieces (the
-// tube is axially stiff), across it the piece's own -, or the moment of that joint's law and load about the
-// contact normal above the piece's friction couple mu N l / 4, for longer than overload_time_s. A change of the pressures changes the law at every joint
-// alike, so by itself it wakes nothing. A piece also wakes when a dynamic body touches it, or when an active
+// tube is axially stiff), across it that of the stretch's pieces within hold_window_m of it -, or the moment of the
+// laws and loads on it about the contact normal above their couple mu N L / 4 (L the length they span), for longer
+// than overload_time_s. A piece's mu N is the mean over hold_window_m of body around it. Nothing freezes within the
+// closed form's steered length of the tip at the pressures of the moment (steeredReach). A change of the pressures
+// changes the law at every joint alike, so by itself it wakes nothing (beyond that length). A piece also wakes when a dynamic body touches it, or when an active
 // neighbour moves (a load that moves the boundary first).
 // Limitation: a frozen stretch is rigid behind its boundary piece, so a load that the stretch's friction holds but
 // the real body would pass on elastically (its joints bend by load / stiffness) stays at the boundary.
 struct FreezeSettings {
   bool enabled = true;                    // validated by BodySim.FreezingKeepsTipTrajectory
-  double min_distance_from_tip_m = 1.5;   // never freeze within this grown length of the tip (> steerable ~1 m)
-  double rest_speed_mps = 1e-3;           // "at rest": centre speed below this ...
-  double rest_angular_speed_radps = 2e-2;  // ... and angular speed below this ...
-  double rest_time_s = 0.2;               // ... for this long, while touching static geometry
+  double min_distance_from_tip_m = 1.5;   // never freeze within this grown length of the tip (> steerable ~1 m), nor
+                                          // within the closed form's steered length at the pressures of the moment
+  // "At rest": for rest_time_s, while touching static geometry, the centre stays within rest_speed_mps x
+  // rest_time_s of where it was when the window began and the piece turns by less than rest_angular_speed_radps x
+  // rest_time_s (mean speeds), and its speeds never exceed the peak bounds. Mean, not instantaneous: a piece held by
+  // friction jitters at the solver's residual (measured in the course at 85-90 s: pieces 0-2 m from the base still
+  // 99-100 % of the time, peaks of 0.4-1.6 mm/s, so a 1 mm/s bound at every step reset their 0.2 s windows).
+  double rest_speed_mps = 1e-3;                  // mean centre speed bound over the window [m/s]
+  double rest_angular_speed_radps = 2e-2;        // mean angular speed bound over the window [rad/s]
+  double rest_peak_speed_mps = 1e-2;             // centre speed bound at every step of it [m/s]
+  double rest_peak_angular_speed_radps = 2e-1;   // angular speed bound at every step of it [rad/s]
+  double rest_time_s = 0.2;                      // the window [s]
+  // A piece's hold (mu N) is the mean over the pieces within this length of body centred on it: the split of a lying
+  // chain's weight among its contacts is statically indeterminate, and the solver gives one piece nearly all of it
+  // and its neighbour none (measured in the course at 85 s: of the pieces 0.9-2.5 m from the base, all touching the
+  // floor, most had mu N = 0 and could never freeze; a lone frozen piece with one piece's share woke at once). A
+  // frozen stretch's pieces within this length of its boundary hold a load across the body and a moment there.
+  double hold_window_m = 0.2;                    // [m]
   double wake_speed_mps = 1e-3;           // an active neighbour moving faster than this wakes a frozen link
   double overload_time_s = 5e-3;          // loads above the hold for this long wake a frozen link
 };
@@ -107,9 +123,14 @@ class VineBody {
   // Whether the loads on frozen piece i, from its active neighbours and the law at its joints, exceed what held it.
   struct Hold {
     double axial_n = 0.0;    // friction that holds a load along the body [N]
-    double lateral_n = 0.0;  // friction that holds a load across it [N]; its couple is this x l / 4
+    double lateral_n = 0.0;  // friction that holds a load across it [N] ...
+    double length_m = 0.0;   // ... spread over this length [m]: its couple is lateral_n x length_m / 4
   };
   bool loadsExceedHold(int piece, const Hold& hold, const Eigen::Vector3d& normal) const;
+  // How far from the tip the actuators bend the body against the friction that holds piece `piece` (hold_n, mu N
+  // over its length): the closed form s_b = 2 sqrt(M / (mu w)) of model/beam_analytics.h with M the law's moment at
+  // its proximal joint, never less than FreezeSettings::min_distance_from_tip_m [m]. Nothing freezes within it.
+  double steeredReach(int piece, double hold_n) const;
 
   ChainBackend& chain_;
   model::RobotDescription robot_;
@@ -127,10 +148,13 @@ class VineBody {
   double tip_tail_tension_n_ = 0.0;       // where the tail leaves the tip [N]
   std::vector<double> tangent_;  // per joint: implicit bending stiffness estimate [N m^2] (times l: per joint)
   std::vector<double> rest_time_s_;
+  std::vector<RestAnchor> rest_anchor_;       // per active piece: its pose when its rest window began
   std::vector<double> hold_force_n_;          // per piece: mu N when it froze [N]
   std::vector<Eigen::Vector3d> hold_normal_;  // per piece: contact normal when it froze (unit, world)
   std::vector<PieceContact> contacts_;        // scratch: this step's contacts
-  std::vector<double> stretch_hold_n_;        // scratch: per piece, mu N of its contiguous frozen stretch [N]
+  std::vector<Hold> holds_;                   // scratch: per frozen piece, what its stretch holds at it
+  std::vector<double> local_hold_n_;          // scratch: per piece, mean mu N over hold_window_m around it [N]
+  std::vector<Eigen::Vector3d> local_normal_;  // scratch: per piece, that window's mean contact normal (unit, or 0)
 };
 
 }  // namespace vine::sim

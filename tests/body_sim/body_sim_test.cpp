@@ -556,6 +556,55 @@ TEST(BodySim, FreezingKeepsTipTrajectory) {
   EXPECT_LT(worst, std::max(0.01 * travel, 2.0 * amplified));
 }
 
+// A body that friction holds bent freezes. A 3 m body on the floor is bent by one actuator at 1 kPa for 3 s, and
+// the pressure is let go: the wall's elasticity takes back part of the bend, friction holds the rest, and the body
+// comes to rest with a moment in every bent joint. Freezing should then hold what is still, as it does a straight
+// body: of the pieces at least 1.5 m from the tip that are at rest (below 1 mm/s) after 4 s, nine in ten frozen.
+// Disabled as an open miss: 2 of the 60 still pieces are frozen at the end. The joints of a body lying bent carry a
+// self-stress that the floor's friction holds along the body (0.005-0.13 N across the body and up to 2e-3 N m,
+// measured here), more than a boundary's friction across the body (the stretch's pieces within hold_window_m of it)
+// holds, so each stretch wakes as it forms. Held across by the whole stretch's friction instead, 60 of 60 froze, but
+// the stretches then stayed frozen while the body was steered and moved the tip 1.42 % of its travel off the
+// unfrozen run's path, past BodySim.FreezingKeepsTipTrajectory's 1 % (docs/design/steering.md, "Freezing in the
+// scenes").
+TEST(BodySim, DISABLED_ABodyHeldBentByFrictionFreezes) {
+  const double R = model::competitionRobot().body_radius_m;
+  VineSimConfig c = config(0.025, 3.0, true, R);
+  c.freeze.enabled = true;
+  VineSim sim(c);
+  sim.addGroundPlane(0.0, SurfaceProperties{0.5});
+  const double p = 14e3;
+  const auto held = [&](BodyInputs in) {
+    in.tail_tension_n = 0.5 * p * std::numbers::pi * R * R;
+    return in;
+  };
+  run(sim, held(inputs(0.0, p)), 1.0);                 // settle
+  run(sim, held(inputs(0.0, p, 1e3, 0.0, 0.0)), 3.0);  // bend
+  run(sim, held(inputs(0.0, p)), 4.0);                 // let go
+  const BodyState s = sim.capture();
+  const int freezable = s.links - static_cast<int>(std::lround(c.freeze.min_distance_from_tip_m / 0.025));
+  int still = 0;
+  int frozen = 0;
+  double bend = 0.0;  // the largest joint angle among them [rad]
+  for (int i = 0; i < freezable; ++i) {
+    const auto& k = s.pieces[static_cast<std::size_t>(i)].kinematics;
+    const double v = Eigen::Vector3d(k.linear_velocity_mps[0], k.linear_velocity_mps[1], k.linear_velocity_mps[2]).norm();
+    if (v >= 1e-3) continue;
+    ++still;
+    frozen += s.pieces[static_cast<std::size_t>(i)].frozen ? 1 : 0;
+    if (i > 0) {
+      const auto& a = s.pieces[static_cast<std::size_t>(i - 1)].kinematics.orientation_xyzw;
+      const auto& b = k.orientation_xyzw;
+      bend = std::max(bend, Eigen::Quaterniond(a[3], a[0], a[1], a[2]).angularDistance(Eigen::Quaterniond(b[3], b[0], b[1], b[2])));
+    }
+  }
+  std::printf("held bent: %d of %d freezable pieces still, %d of them frozen; largest joint angle among them %.4f rad\n",
+              still, freezable, frozen, bend);
+  ASSERT_GT(still, freezable / 2) << "the body did not come to rest: the test says nothing";
+  ASSERT_GT(bend, 1e-3) << "the body was not held bent: the test says nothing";
+  EXPECT_GE(frozen, 0.9 * still);
+}
+
 // Pushing a free body: the tip grows at 5 cm/s into a 100 g box resting 3 cm ahead on the floor. The box's floor
 // friction (mu 0.5 x 0.5 combined, 0.25 N) is far below the tip's thrust (p pi R^2 / 2 = 13.7 N at 14 kPa with the
 // holding tail), so the tip must advance at the motor's speed, 0.1 m in 2 s, and the box with it, at every step.
