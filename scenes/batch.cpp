@@ -131,7 +131,8 @@ std::string roundTrip(double v) {
 // axis's path (an unknown key) is the same for every value, and each probe loads the whole scene again: fuzzing
 // found a 100-value axis with an unknown key that took 1.5 s under the sanitizers and gave one identical error per
 // value. So when the first value and the first one written differently fail alike (the same messages, at the
-// value or at the same place elsewhere), the path is at fault: the problem is said once, at the axis's key, and the other values are not probed.
+// value or at the same place elsewhere), the path is at fault: the problem is said once, at the axis's key, and
+// the other values are not probed.
 void probeGridAxis(const RunSpec& base, const std::string& path, const SourceMark& key_mark,
                    const std::vector<const Node*>& values, const std::vector<std::string>& metrics,
                    Diagnostics& diags) {

@@ -53,8 +53,8 @@ struct BodyInputs {
 // laws and loads on it about the contact normal above their couple mu N L / 4 (L the length they span), for longer
 // than overload_time_s. A piece's mu N is the mean over hold_window_m of body around it. Nothing freezes within the
 // closed form's steered length of the tip at the pressures of the moment (steeredReach). A change of the pressures
-// changes the law at every joint alike, so by itself it wakes nothing (beyond that length). A piece also wakes when a dynamic body touches it, or when an active
-// neighbour moves (a load that moves the boundary first).
+// changes the law at every joint alike, so by itself it wakes nothing (beyond that length). A piece also wakes when
+// a dynamic body touches it, or when an active neighbour moves (a load that moves the boundary first).
 // Limitation: a frozen stretch is rigid behind its boundary piece, so a load that the stretch's friction holds but
 // the real body would pass on elastically (its joints bend by load / stiffness) stays at the boundary.
 struct FreezeSettings {

@@ -588,18 +588,21 @@ TEST(BodySim, DISABLED_ABodyHeldBentByFrictionFreezes) {
   double bend = 0.0;  // the largest joint angle among them [rad]
   for (int i = 0; i < freezable; ++i) {
     const auto& k = s.pieces[static_cast<std::size_t>(i)].kinematics;
-    const double v = Eigen::Vector3d(k.linear_velocity_mps[0], k.linear_velocity_mps[1], k.linear_velocity_mps[2]).norm();
+    const auto& u = k.linear_velocity_mps;
+    const double v = Eigen::Vector3d(u[0], u[1], u[2]).norm();
     if (v >= 1e-3) continue;
     ++still;
     frozen += s.pieces[static_cast<std::size_t>(i)].frozen ? 1 : 0;
     if (i > 0) {
       const auto& a = s.pieces[static_cast<std::size_t>(i - 1)].kinematics.orientation_xyzw;
       const auto& b = k.orientation_xyzw;
-      bend = std::max(bend, Eigen::Quaterniond(a[3], a[0], a[1], a[2]).angularDistance(Eigen::Quaterniond(b[3], b[0], b[1], b[2])));
+      const Eigen::Quaterniond qa(a[3], a[0], a[1], a[2]);
+      const Eigen::Quaterniond qb(b[3], b[0], b[1], b[2]);
+      bend = std::max(bend, qa.angularDistance(qb));
     }
   }
-  std::printf("held bent: %d of %d freezable pieces still, %d of them frozen; largest joint angle among them %.4f rad\n",
-              still, freezable, frozen, bend);
+  std::printf("held bent: %d of %d freezable pieces still, %d of them frozen; largest joint angle %.4f rad\n", still,
+              freezable, frozen, bend);
   ASSERT_GT(still, freezable / 2) << "the body did not come to rest: the test says nothing";
   ASSERT_GT(bend, 1e-3) << "the body was not held bent: the test says nothing";
   EXPECT_GE(frozen, 0.9 * still);
